@@ -1,0 +1,7 @@
+# The `mwf` program: every cmd_*.cpp here is one subcommand. Libraries that commands need are added
+# with mwf_cli_link(...) from their own CMakeLists and linked at the end of the top-level file.
+file(GLOB MWF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(mwf ${MWF_CLI_SOURCES})
+target_link_libraries(mwf PRIVATE CLI11::CLI11)
+target_include_directories(mwf PRIVATE ${PROJECT_SOURCE_DIR})
+mwf_warnings(mwf)

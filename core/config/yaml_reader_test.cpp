@@ -1,0 +1,86 @@
+#include "core/config/yaml_reader.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mwf::config {
+namespace {
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlReader, ReadsValuesAndKeepsDefaults) {
+  const Document d = LoadString("a: 1.5\nn: 3\nname: x\nlist: [1, 2]\nsub:\n  b: true\n", "t.yaml");
+  MapReader r(d.root, d.file);
+  double a = 0, missing = 7;
+  int n = 0;
+  r.Optional("a", a);
+  r.Optional("missing", missing);
+  r.Optional("n", n);
+  EXPECT_EQ(r.Required<std::string>("name"), "x");
+  EXPECT_EQ(r.Required<std::vector<double>>("list"), (std::vector<double>{1, 2}));
+  MapReader sub = r.Child("sub");
+  EXPECT_TRUE(sub.Required<bool>("b"));
+  sub.Finish();
+  r.Finish();
+  EXPECT_EQ(a, 1.5);
+  EXPECT_EQ(missing, 7);
+  EXPECT_EQ(n, 3);
+}
+
+TEST(YamlReader, DuplicateKeyNamesLine) {
+  const std::string e = ErrorOf([] { LoadString("a: 1\nb:\n  c: 1\n  c: 2\n", "dup.yaml"); });
+  EXPECT_NE(e.find("dup.yaml:4:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("duplicate key 'c'"), std::string::npos) << e;
+}
+
+TEST(YamlReader, SameKeyInSiblingMappingsIsFine) {
+  EXPECT_NO_THROW(LoadString("p:\n  - {x: 1, y: 2}\n  - {x: 3, y: 4}\nq: {x: 1}\n", "ok.yaml"));
+}
+
+TEST(YamlReader, SyntaxErrorNamesLine) {
+  const std::string e = ErrorOf([] { LoadString("a: [1, 2\nb: 3\n", "bad.yaml"); });
+  EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("syntax error"), std::string::npos) << e;
+}
+
+TEST(YamlReader, WrongTypeNamesKeyAndLine) {
+  const Document d = LoadString("robot:\n  speed: fast\n", "w.yaml");
+  MapReader r(d.root, d.file);
+  MapReader robot = r.Child("robot");
+  double v = 0;
+  const std::string e = ErrorOf([&] { robot.Optional("speed", v); });
+  EXPECT_EQ(e, "w.yaml:2:10: key 'robot.speed': expected a number, got 'fast'");
+}
+
+TEST(YamlReader, UnknownKeyRejected) {
+  const Document d = LoadString("a: 1\nbogus: 2\n", "u.yaml");
+  MapReader r(d.root, d.file);
+  double a = 0;
+  r.Optional("a", a);
+  const std::string e = ErrorOf([&] { r.Finish(); });
+  EXPECT_NE(e.find("u.yaml:2:1: key 'bogus': unknown key"), std::string::npos) << e;
+}
+
+TEST(YamlReader, ExpectAndMissingRequired) {
+  const Document d = LoadString("size: -2\n", "e.yaml");
+  MapReader r(d.root, d.file);
+  const double s = r.Required<double>("size");
+  EXPECT_EQ(ErrorOf([&] { r.Expect(s > 0, "size", "a positive size in metres"); }),
+            "e.yaml:1:7: key 'size': expected a positive size in metres, got '-2'");
+  EXPECT_NE(ErrorOf([&] { r.Required<int>("count"); }).find("key 'count': missing required key"), std::string::npos);
+  unsigned u = 0;
+  EXPECT_NE(ErrorOf([&] { r.Optional("size", u); }).find("non-negative whole number"), std::string::npos);
+}
+
+TEST(YamlReader, MissingFile) {
+  EXPECT_EQ(ErrorOf([] { LoadFile("/nonexistent/x.yaml"); }), "/nonexistent/x.yaml: cannot open file");
+}
+
+}  // namespace
+}  // namespace mwf::config

@@ -1,0 +1,17 @@
+// The exact ground-truth map of a simulated world: the surfaces a 2-D laser can see (wall
+// segments, solid outlines, post circles) rasterised as occupied cells.
+#pragma once
+
+#include "core/types/occupancy_grid.hpp"
+#include "worlds/geometry.hpp"
+
+namespace mwf::eval {
+
+// A grid of resolution_m covering the geometry plus margin_m, with its origin on a multiple of
+// the resolution. Cells touched by a wall segment, a solid's outline or a post's circle are 1.0;
+// cells inside a solid are unknown (never seen); all others are 0.0 (free). Throws
+// std::invalid_argument for an empty geometry or resolution_m <= 0.
+OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resolution_m = 0.02,
+                                double margin_m = 0.5);
+
+}  // namespace mwf::eval

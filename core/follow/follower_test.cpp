@@ -1,0 +1,120 @@
+#include "core/follow/follower.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/follow/follower_config.hpp"
+
+namespace mwf::follow {
+namespace {
+
+LaserScan OpenScan() {
+  LaserScan s;
+  s.angle_increment = 0.25 * M_PI / 180.0;
+  s.angle_min = -135.0 * M_PI / 180.0;
+  s.angle_max = s.angle_min + 1080 * s.angle_increment;
+  s.range_min = 0.1;
+  s.range_max = 30.0;
+  s.ranges.assign(1081, 25.0f);
+  return s;
+}
+
+PersonTrack P(std::uint32_t id, double x, double y) {
+  PersonTrack p;
+  p.id = id;
+  p.position = {x, y};
+  return p;
+}
+
+// Closed loop on a kinematic unicycle: the robot converges to the follow distance behind a
+// person walking straight at 0.8 m/s.
+TEST(Follower, KeepsSetDistanceBehindWalkingPerson) {
+  Follower f;
+  const LaserScan scan = OpenScan();
+  Pose2 robot;
+  double px = 3.0;
+  const double dt = 0.025;
+  double dist_sum = 0;
+  int n = 0;
+  for (int k = 0; k < 1600; ++k) {  // 40 s
+    const double t = k * dt;
+    px += 0.8 * dt;
+    FollowerInput in;
+    in.now_s = t;
+    in.last_scan_stamp_s = t;
+    in.last_odom_stamp_s = t;
+    in.robot_in_odom = robot;
+    in.people = {P(1, px, 0.5)};
+    in.people[0].velocity = {0.8, 0.0};
+    in.raw_scan = &scan;
+    const FollowerOutput out = f.Update(in);
+    EXPECT_LE(out.command.vx, 1.3);
+    EXPECT_GE(out.command.vx, 0.0);
+    robot = robot * Pose2{out.command.vx * dt, 0.0, out.command.wz * dt};
+    if (t > 20.0) {
+      dist_sum += out.target_distance_m;
+      ++n;
+    }
+  }
+  EXPECT_NEAR(dist_sum / n, 1.0, 0.1);
+  EXPECT_NEAR(robot.y, 0.5, 0.1);
+}
+
+TEST(Follower, StaleInputsStopAtOnce) {
+  Follower f;
+  const LaserScan scan = OpenScan();
+  FollowerInput in;
+  in.now_s = 1.0;
+  in.last_scan_stamp_s = 1.0;
+  in.last_odom_stamp_s = 1.0;
+  in.people = {P(1, 3.0, 0.0)};
+  in.raw_scan = &scan;
+  for (int i = 0; i < 40; ++i) {
+    in.now_s += 0.025;
+    in.last_scan_stamp_s = in.now_s;
+    in.last_odom_stamp_s = in.now_s;
+    f.Update(in);
+  }
+  in.now_s += 0.3;  // scans stopped 0.3 s ago
+  in.last_odom_stamp_s = in.now_s;
+  const FollowerOutput out = f.Update(in);
+  EXPECT_EQ(out.state, FollowState::kStale);
+  EXPECT_EQ(out.command.vx, 0.0);
+  EXPECT_EQ(out.command.wz, 0.0);
+  EXPECT_FALSE(out.event.empty());
+}
+
+TEST(Follower, NoPersonMeansNoMotion) {
+  Follower f;
+  const LaserScan scan = OpenScan();
+  FollowerInput in;
+  in.last_scan_stamp_s = 0.0;
+  in.last_odom_stamp_s = 0.0;
+  in.raw_scan = &scan;
+  const FollowerOutput out = f.Update(in);
+  EXPECT_EQ(out.state, FollowState::kWaitingForTarget);
+  EXPECT_EQ(out.command.vx, 0.0);
+}
+
+TEST(FollowerConfig, LoadsAndValidates) {
+  const auto d = config::LoadString("follow_distance: 1.5\nlinear_pid: {kp: 0.5}\ntarget: {selection: closest}\n", "f.yaml");
+  config::MapReader r(d.root, d.file);
+  FollowerConfig c;
+  LoadFollowerConfig(r, c);
+  EXPECT_EQ(c.follow_distance_m, 1.5);
+  EXPECT_EQ(c.linear.kp, 0.5);
+  EXPECT_EQ(c.target.mode, SelectionMode::kClosest);
+  const auto bad = config::LoadString("target: {selection: nearest}\n", "b.yaml");
+  config::MapReader rb(bad.root, bad.file);
+  FollowerConfig cb;
+  try {
+    LoadFollowerConfig(rb, cb);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("b.yaml:1:21: key 'target.selection': expected one of"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mwf::follow

@@ -1,0 +1,41 @@
+#include "core/follow/safety.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mwf::follow {
+
+SafetyResult LimitForSafety(const Twist& command, const LaserScan& scan, const Pose2& laser_in_base,
+                            const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c) {
+  SafetyResult r;
+  r.command = command;
+  r.command.vy = 0.0;
+  if (r.command.vx < 0.0) {
+    r.command.vx = 0.0;
+    r.limited = true;
+  }
+  const double half = c.footprint_half_width_m + c.lateral_margin_m;
+  double free = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!scan.IsValid(i)) continue;
+    const Eigen::Vector2d p = laser_in_base.Transform(scan.Point(i));
+    if (p.x() <= c.footprint_front_m - 0.05 || std::abs(p.y()) > half) continue;
+    if (target_in_base && (p - *target_in_base).norm() < c.target_exclusion_radius_m) continue;
+    free = std::min(free, p.x() - c.footprint_front_m);
+  }
+  r.free_distance_m = free;
+  if (r.command.vx > 0.0 && std::isfinite(free)) {
+    const double span = std::max(1e-6, c.slow_distance_m - c.stop_distance_m);
+    const double ramp = std::clamp((free - c.stop_distance_m) / span, 0.0, 1.0);
+    const double brake = std::sqrt(2.0 * c.max_decel_mps2 * std::max(0.0, free - c.stop_distance_m));
+    const double vmax = std::min(ramp * r.command.vx, brake);
+    if (vmax < r.command.vx) {
+      r.command.vx = vmax;
+      r.limited = true;
+    }
+  }
+  return r;
+}
+
+}  // namespace mwf::follow

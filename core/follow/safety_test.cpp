@@ -1,0 +1,59 @@
+#include "core/follow/safety.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mwf::follow {
+namespace {
+
+// A 270° scan with every beam at `far` except beams within ±half_deg of straight ahead at `near`.
+LaserScan ScanWithObstacleAhead(double near, double half_deg, double far = 20.0) {
+  LaserScan s;
+  s.angle_increment = 0.25 * M_PI / 180.0;
+  s.angle_min = -135.0 * M_PI / 180.0;
+  s.angle_max = s.angle_min + 1080 * s.angle_increment;
+  s.range_min = 0.1;
+  s.range_max = 30.0;
+  for (int i = 0; i < 1081; ++i) {
+    const double a = s.Angle(i) * 180.0 / M_PI;
+    s.ranges.push_back(static_cast<float>(std::abs(a) <= half_deg ? near : far));
+  }
+  return s;
+}
+
+TEST(Safety, PersonSteppingInFrontStopsTheRobot) {
+  const SafetyConfig c;
+  const Pose2 laser{0.2, 0.0, 0.0};
+  const Twist go{1.0, 0.0, 0.0};
+  EXPECT_NEAR(LimitForSafety(go, ScanWithObstacleAhead(5.0, 3), laser, std::nullopt, c).command.vx, 1.0, 1e-9);
+  // A person 0.6 m in front of the laser: its nearest in-corridor point is the 5° edge beam,
+  // 0.2 + 0.6·cos 5° − 0.276 = 0.5217 m ahead of the body.
+  const SafetyResult slow = LimitForSafety(go, ScanWithObstacleAhead(0.6, 5), laser, std::nullopt, c);
+  EXPECT_TRUE(slow.limited);
+  EXPECT_NEAR(slow.free_distance_m, 0.2 + 0.6 * std::cos(5.0 * M_PI / 180.0) - 0.276, 1e-6);
+  EXPECT_LT(slow.command.vx, 0.35);
+  EXPECT_GT(slow.command.vx, 0.0);
+  const SafetyResult stop = LimitForSafety(go, ScanWithObstacleAhead(0.3, 10), laser, std::nullopt, c);
+  EXPECT_EQ(stop.command.vx, 0.0);
+}
+
+TEST(Safety, IgnoresTheTargetsOwnPointsAndObstaclesBeside) {
+  const SafetyConfig c;
+  const Pose2 laser{0.2, 0.0, 0.0};
+  const Twist go{1.0, 0.0, 0.5};
+  const Eigen::Vector2d target{1.2, 0.0};  // base frame: the followed person straight ahead
+  EXPECT_NEAR(LimitForSafety(go, ScanWithObstacleAhead(1.0, 4), laser, target, c).command.vx, 1.0, 1e-9);
+  // Points 2 m off to the side (beam at 90°) are outside the swept corridor.
+  LaserScan side = ScanWithObstacleAhead(5.0, 0);
+  side.ranges[900] = 0.5f;  // +90°
+  EXPECT_NEAR(LimitForSafety(go, side, laser, std::nullopt, c).command.vx, 1.0, 1e-9);
+}
+
+TEST(Safety, NeverBackwardsNorSideways) {
+  const SafetyResult r = LimitForSafety({-0.5, 0.3, 0.0}, ScanWithObstacleAhead(5.0, 3), Pose2{}, std::nullopt, {});
+  EXPECT_EQ(r.command.vx, 0.0);
+  EXPECT_EQ(r.command.vy, 0.0);
+  EXPECT_TRUE(r.limited);
+}
+
+}  // namespace
+}  // namespace mwf::follow

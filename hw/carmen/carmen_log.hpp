@@ -1,0 +1,128 @@
+// CARMEN text logs (the Radish / OpenSLAM format): reader of FLASER, ROBOTLASER1, ODOM and PARAM lines
+// (gzip or plain), writer of PARAM / FLASER / ODOM lines that classic SLAM tools (GMapping) read.
+//
+// Beam geometry of FLASER lines (they carry only the range count n): the field of view is, in order of
+// precedence, CarmenReadOptions::fov_rad, PARAM laser_front_laser_fov (degrees), else 270 deg when
+// n is 541 or 1081 (UTM-30LX at 0.5 / 0.25 deg) and 180 deg otherwise. The scan is centred:
+// angle_min = -fov/2. An odd n (181, 361, 541, 1081) spans both ends, increment = fov/(n-1); an even n
+// (180, 360) is the SICK convention, increment = fov/n (180 beams over 180 deg = 1 deg). PARAM
+// laser_front_laser_resolution (degrees), when present, overrides the increment. Logs written by
+// CarmenWriter also carry PARAM mwf_laser_angle_min_rad / mwf_laser_angle_increment_rad (exact values,
+// used first). ROBOTLASER1 lines carry start angle, fov and resolution themselves.
+// Range limits: range_max = CarmenReadOptions::max_range_m, else PARAM robot_front_laser_max, else
+// 80 m (SICK logs write no-returns as 81.83 / 81.91 m, beyond that); range_min = 0.001 m (0 = error).
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/types/laser_scan.hpp"
+#include "core/types/motion.hpp"
+#include "core/types/pose2.hpp"
+
+namespace mwf::carmen {
+
+// A malformed log: "file:line: what was expected, what was found".
+class CarmenError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One FLASER or ROBOTLASER1 line: the scan (stamp_s = the line's timestamp), the laser pose given by
+// the log (for the Radish "corrected" logs: the corrected reference pose), and the odometry pose.
+struct LaserRecord {
+  LaserScan scan;
+  Pose2 laser_pose;
+  Pose2 odom_pose;
+  double logger_timestamp_s = 0.0;
+  std::string host;
+  std::size_t line = 0;  // 1-based line in the file
+};
+
+// One ODOM line: odometry.pose, odometry.twist.vx = tv, twist.wz = rv, stamp = timestamp.
+struct OdomRecord {
+  Odometry odometry;
+  double accel = 0.0;
+  double logger_timestamp_s = 0.0;
+  std::string host;
+  std::size_t line = 0;
+};
+
+struct CarmenReadOptions {
+  std::optional<double> fov_rad;      // overrides the FLASER field of view
+  std::optional<double> max_range_m;  // overrides range_max
+  bool skip_bad_lines = false;        // count malformed lines in bad_lines instead of throwing
+};
+
+// A whole log in file order.
+struct CarmenLog {
+  std::vector<LaserRecord> lasers;
+  std::vector<OdomRecord> odometry;
+  std::vector<std::pair<std::string, std::string>> params;  // PARAM name, value (file order)
+  std::size_t comment_lines = 0;  // empty and '#' lines
+  std::size_t neff_lines = 0;     // NEFF lines (ignored)
+  std::size_t unknown_lines = 0;  // lines with other keywords (ignored)
+  std::size_t bad_lines = 0;      // malformed lines skipped (only with skip_bad_lines)
+  std::string first_bad_line;     // "file:line: ..." of the first skipped line
+
+  // Value of the last PARAM `name`, or nullopt.
+  std::optional<std::string> Param(std::string_view name) const;
+};
+
+// Reads `path` (gzip-compressed or plain text). Throws CarmenError naming file:line on a malformed
+// line (unless skip_bad_lines), and on unreadable or corrupt gzip files.
+CarmenLog ReadCarmenLog(const std::string& path, const CarmenReadOptions& options = {});
+// Parses log text; `name` stands for the file in errors.
+CarmenLog ParseCarmenLog(std::string_view text, const std::string& name,
+                         const CarmenReadOptions& options = {});
+
+// angle_min and angle_increment of an n-beam FLASER line by the rule at the top of this file (no
+// PARAM lines considered); fov_rad overrides the count-based field of view.
+std::pair<double, double> FlaserBeamGeometry(std::size_t n, std::optional<double> fov_rad = std::nullopt);
+
+struct CarmenWriteOptions {
+  std::string host = "mwf";
+  bool gzip = false;  // gzip the output (zlib)
+};
+
+// Writes a CARMEN log line by line: the first WriteLaser also writes the PARAM lines of the beam
+// geometry (laser_front_laser_fov, laser_front_laser_resolution, robot_front_laser_max and the exact
+// mwf_laser_* values). All scans of one log must share that geometry (else CarmenError). Ranges that
+// are no-returns are written as max(81.91, range_max + 1) m. Numbers use the shortest text that reads
+// back bit-exactly.
+class CarmenWriter {
+ public:
+  // Creates (truncates) `path`; throws CarmenError when it cannot be opened.
+  explicit CarmenWriter(const std::string& path, CarmenWriteOptions options = {});
+  ~CarmenWriter();  // closes, swallowing errors (call Close() to see them)
+  CarmenWriter(const CarmenWriter&) = delete;
+  CarmenWriter& operator=(const CarmenWriter&) = delete;
+
+  // "PARAM name value host 0".
+  void WriteParam(const std::string& name, const std::string& value);
+  // "FLASER n r1..rn x y theta odom_x odom_y odom_theta t host t". The scan must be centred
+  // (angle_min = -fov/2 as the reader infers it for its beam count) else CarmenError.
+  void WriteLaser(const LaserScan& scan, const Pose2& laser_pose, const Pose2& odom_pose);
+  // "ODOM x y theta tv rv accel t host t".
+  void WriteOdometry(const Odometry& odom, double accel = 0.0);
+  // Flushes and closes; idempotent; throws CarmenError on I/O failure.
+  void Close();
+
+ private:
+  void PutLine(const std::string& line);
+  std::string path_;
+  CarmenWriteOptions options_;
+  std::FILE* file_ = nullptr;
+  void* gz_ = nullptr;  // gzFile when gzip
+  bool geometry_written_ = false;
+  std::size_t beams_ = 0;
+  double angle_min_ = 0.0, angle_increment_ = 0.0, range_max_ = 0.0;
+};
+
+}  // namespace mwf::carmen

@@ -1,0 +1,43 @@
+// The leg detector pipeline (paper Section II-A; Leigh et al. 2015): segment → features → forest.
+#include "core/perception/leg_detector.hpp"
+
+#include <utility>
+
+namespace mwf::perception {
+
+LegDetector::LegDetector(const PerceptionConfig& config, LegForest forest)
+    : config_(config), forest_(std::move(forest)) {}
+
+LegDetector::LegDetector(const PerceptionConfig& config) : config_(config) {
+  forest_.Load(config.model_path.empty() ? DefaultModelPath() : config.model_path);
+}
+
+std::vector<ClassifiedCluster> LegDetector::Classify(const LaserScan& scan) const {
+  std::vector<ClassifiedCluster> out;
+  const std::vector<Cluster> clusters = SegmentScan(scan, config_.cluster_distance_m, config_.min_cluster_points);
+  out.reserve(clusters.size());
+  for (const Cluster& c : clusters) {
+    ClassifiedCluster cc;
+    cc.centre = c.Centre();
+    cc.first_beam = c.beams.front();
+    cc.last_beam = c.beams.back();
+    cc.num_points = c.size();
+    const double range = cc.centre.norm();
+    if (range >= config_.min_cluster_range_m && range <= config_.max_cluster_range_m) {
+      cc.confidence = forest_.Confidence(ComputeFeatures(c, scan));
+      cc.is_leg = cc.confidence >= config_.min_confidence;
+    }
+    out.push_back(cc);
+  }
+  return out;
+}
+
+std::vector<LegDetection> LegDetector::Detect(const LaserScan& scan) const {
+  std::vector<LegDetection> legs;
+  for (const ClassifiedCluster& c : Classify(scan)) {
+    if (c.is_leg) legs.push_back(LegDetection{c.centre, c.confidence});
+  }
+  return legs;
+}
+
+}  // namespace mwf::perception

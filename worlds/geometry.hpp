@@ -12,6 +12,7 @@ namespace mwf::world {
 struct Wall {
   std::vector<Eigen::Vector2d> points;
   bool closed = false;
+  std::string name;  // for messages and labels; the loader names unnamed walls "walls[i]"
 };
 
 // A solid obstacle reaching the laser's height (cabinet, pillar, platform edge): a simple closed

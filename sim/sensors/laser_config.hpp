@@ -1,0 +1,45 @@
+// Configuration of the simulated 2D laser scanner. Defaults: Hokuyo UTM-30LX (data sheet: 270°,
+// 0.25° steps = 1081 beams, 25 ms scan = 40 Hz, 0.1–30 m, accuracy ±30 mm to 10 m, ±50 mm beyond),
+// mounted on the front of the Dingo's top plate. Any field of view and resolution may be set.
+#pragma once
+
+#include <string>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/types/pose2.hpp"
+
+namespace mwf::sim {
+
+enum class RangeNoise {
+  kGaussian3Sigma,  // ±bound is 3σ of a normal, draws clamped to ±bound (default)
+  kUniform,         // uniform in ±bound
+  kNone,            // exact ranges (tests)
+};
+
+struct LaserConfig {
+  std::string frame_id = "laser";
+  double fov_deg = 270.0;            // centred on the sensor x axis
+  double resolution_deg = 0.25;      // angle between beams; fov / resolution must be whole
+  double rate_hz = 40.0;             // scans per second
+  double range_min_m = 0.1;
+  double range_max_m = 30.0;
+  RangeNoise noise = RangeNoise::kGaussian3Sigma;
+  double noise_near_bound_m = 0.030;  // error bound for true ranges <= noise_near_limit_m
+  double noise_far_bound_m = 0.050;   // error bound beyond
+  double noise_near_limit_m = 10.0;
+  double quantum_m = 0.001;           // reported ranges are multiples of this (0: no quantisation)
+  Pose2 mount{0.20, 0.0, 0.0};        // laser frame in the robot base frame
+
+  // Number of beams: fov / resolution + 1 (1081 for the defaults).
+  int beam_count() const;
+  double angle_min_rad() const;
+  double angle_increment_rad() const;
+};
+
+// Reads overrides (keys: frame_id, fov_deg, resolution_deg, rate_hz, range_min_m, range_max_m,
+// noise: gaussian3sigma|uniform|none, noise_near_bound_m, noise_far_bound_m, noise_near_limit_m,
+// quantum_m, mount: {x, y, theta}) and validates them; rejects unknown keys.
+LaserConfig LoadLaserConfig(config::MapReader& reader, LaserConfig base = {});
+std::string RangeNoiseName(RangeNoise noise);
+
+}  // namespace mwf::sim

@@ -1,0 +1,98 @@
+#include "sim/sensors/laser_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mwf::sim {
+
+LaserModel::LaserModel(const LaserConfig& config, Rng rng) : config_(config), rng_(rng) {
+  const int n = config_.beam_count();
+  cos_.resize(static_cast<std::size_t>(n));
+  sin_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double a = config_.angle_min_rad() + i * config_.angle_increment_rad();
+    cos_[static_cast<std::size_t>(i)] = std::cos(a);
+    sin_[static_cast<std::size_t>(i)] = std::sin(a);
+  }
+}
+
+LaserScan LaserModel::EmptyScan(double stamp_s) const {
+  LaserScan s;
+  s.stamp_s = stamp_s;
+  s.frame_id = config_.frame_id;
+  s.angle_increment = config_.angle_increment_rad();
+  s.angle_min = config_.angle_min_rad();
+  s.angle_max = s.angle_min + (config_.beam_count() - 1) * s.angle_increment;
+  s.time_increment_s = 0.0;
+  s.scan_time_s = 1.0 / config_.rate_hz;
+  s.range_min = config_.range_min_m;
+  s.range_max = config_.range_max_m;
+  return s;
+}
+
+float LaserModel::Measure(double true_m) {
+  const double bound = true_m <= config_.noise_near_limit_m ? config_.noise_near_bound_m : config_.noise_far_bound_m;
+  double r = true_m;
+  switch (config_.noise) {
+    case RangeNoise::kGaussian3Sigma:
+      r += std::clamp(rng_.Normal(0.0, bound / 3.0), -bound, bound);
+      break;
+    case RangeNoise::kUniform:
+      r += rng_.Uniform(-bound, bound);
+      break;
+    case RangeNoise::kNone:
+      break;
+  }
+  if (config_.quantum_m > 0.0) r = std::round(r / config_.quantum_m) * config_.quantum_m;
+  if (r > config_.range_max_m) return std::numeric_limits<float>::infinity();
+  if (r < config_.range_min_m) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(r);
+}
+
+void LaserModel::Scan(const PhysicsWorld& world, const Pose2& laser_in_world, double stamp_s, LaserScan* scan,
+                      std::vector<BeamLabel>* labels) {
+  *scan = EmptyScan(stamp_s);
+  const std::size_t n = cos_.size();
+  scan->ranges.resize(n);
+  labels->resize(n);
+  const Eigen::Vector2d origin = laser_in_world.Translation();
+  const double c = std::cos(laser_in_world.theta), s = std::sin(laser_in_world.theta);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d dir(c * cos_[i] - s * sin_[i], s * cos_[i] + c * sin_[i]);
+    const RayHit hit = world.CastRay(origin, dir, config_.range_max_m);
+    if (!hit.hit) {
+      scan->ranges[i] = std::numeric_limits<float>::infinity();
+      (*labels)[i] = BeamLabel{};
+      continue;
+    }
+    const float r = Measure(hit.range_m);
+    scan->ranges[i] = r;
+    (*labels)[i] = std::isfinite(r) ? hit.label : BeamLabel{};
+  }
+}
+
+LaserScan DecimateScan(const LaserScan& scan, int factor) {
+  if (factor < 1) throw std::invalid_argument("DecimateScan: factor must be >= 1");
+  LaserScan out = scan;
+  out.ranges.clear();
+  out.intensities.clear();
+  for (std::size_t i = 0; i < scan.ranges.size(); i += static_cast<std::size_t>(factor)) {
+    out.ranges.push_back(scan.ranges[i]);
+    if (!scan.intensities.empty()) out.intensities.push_back(scan.intensities[i]);
+  }
+  out.angle_increment = scan.angle_increment * factor;
+  out.angle_max = out.angle_min + static_cast<double>(out.ranges.size() - 1) * out.angle_increment;
+  out.time_increment_s = scan.time_increment_s * factor;
+  return out;
+}
+
+std::vector<BeamLabel> DecimateLabels(const std::vector<BeamLabel>& labels, int factor) {
+  if (factor < 1) throw std::invalid_argument("DecimateLabels: factor must be >= 1");
+  std::vector<BeamLabel> out;
+  for (std::size_t i = 0; i < labels.size(); i += static_cast<std::size_t>(factor)) out.push_back(labels[i]);
+  return out;
+}
+
+}  // namespace mwf::sim

@@ -5,3 +5,7 @@ mwf_library(mwf_perception
   LIBS mwf_types mwf_config mwf_opencv_ml)
 target_compile_definitions(mwf_perception PRIVATE MWF_PERCEPTION_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+
+mwf_test(mwf_perception_test LABEL unit
+  SOURCES segmentation_test.cpp cluster_features_test.cpp leg_forest_test.cpp leg_detector_test.cpp
+  LIBS mwf_perception)

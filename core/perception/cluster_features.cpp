@@ -112,7 +112,9 @@ FeatureVector ComputeFeatures(const Cluster& cluster, const LaserScan& scan) {
       A(r, 2) = 1.0;
       b(r) = d.squaredNorm();
     }
-    const Eigen::Vector3d sol = A.colPivHouseholderQr().solve(b);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    qr.setThreshold(1e-9);
+    const Eigen::Vector3d sol = qr.rank() == 3 ? Eigen::Vector3d(qr.solve(b)) : Eigen::Vector3d(0, 0, -1);
     const Vec centre(sol(0), sol(1));
     const double r_sq = sol(2) + centre.squaredNorm();
     const double r = r_sq > 0.0 ? std::sqrt(r_sq) : 0.0;

@@ -131,8 +131,8 @@ void LegForest::Flatten(const void* rtrees) {
       if (src.split >= static_cast<int>(splits.size()) || src.left < 0 || src.left >= n || src.right < 0 || src.right >= n)
         throw std::runtime_error("tree node refers to a missing split or child");
       const cv::ml::DTrees::Split& s = splits[static_cast<std::size_t>(src.split)];
-      if (s.varIdx < 0 || s.varIdx >= kNumFeatures || s.subsetOfs >= 0)
-        throw std::runtime_error("tree split on an unknown or categorical feature");
+      if (s.varIdx < 0 || s.varIdx >= kNumFeatures)
+        throw std::runtime_error("tree split on an unknown feature");
       dst.feature = s.varIdx;
       dst.threshold = s.c;
       dst.inversed = s.inversed;

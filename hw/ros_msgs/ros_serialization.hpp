@@ -30,9 +30,9 @@ class RosWriter {
   template <typename T>
   void Put(T v) {
     static_assert(std::is_arithmetic_v<T>);
-    std::uint8_t b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    bytes_.insert(bytes_.end(), b, b + sizeof(T));
+    const std::size_t n = bytes_.size();
+    bytes_.resize(n + sizeof(T));
+    std::memcpy(bytes_.data() + n, &v, sizeof(T));
   }
   // Appends a uint32 length and the characters.
   void PutString(const std::string& s);

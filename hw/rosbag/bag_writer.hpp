@@ -16,6 +16,7 @@ namespace mwf::rosbag {
 
 struct BagWriterOptions {
   std::size_t chunk_threshold_bytes = 768 * 1024;  // a chunk is closed once its data exceed this
+  bool bz2 = false;                                  // bz2-compress chunks (default: uncompressed)
 };
 
 // Writes one bag file. Messages may come in any time order (each chunk records its time range).

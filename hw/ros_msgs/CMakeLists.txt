@@ -1,0 +1,5 @@
+# ROS 1 message codecs (LaserScan, Odometry, TFMessage, PoseArray, Twist, leg_tracker PersonArray), md5sums
+# and typed bag helpers.
+mwf_library(mwf_ros_msgs SOURCES ros_serialization.cpp ros_md5.cpp msg_definitions.cpp messages.cpp
+                                 conversions.cpp bag_io.cpp
+                         LIBS mwf_rosbag mwf_types)

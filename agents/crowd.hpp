@@ -42,8 +42,9 @@ struct PersonSpec {
   // resume_distance_m (body centre to robot centre).
   double wait_distance_m = 2.5;
   double resume_distance_m = 1.8;
-  // Everyone: stand while the robot's centre is within yield_distance_m ahead and yield_half_width_m
-  // to the side of the walking direction (so kinematic legs do not walk into the robot); 0 = off.
+  // Everyone: stop (braking at accel_mps2) and stand while the robot's centre is less than
+  // yield_distance_m + braking distance ahead and within yield_half_width_m to the side of the
+  // walking direction (so kinematic legs do not walk into the robot); 0 = off.
   double yield_distance_m = 0.9;
   double yield_half_width_m = 0.55;
 };

@@ -39,6 +39,11 @@ class Path {
   // Smallest arc length s >= from_s_m at which a curved piece of radius r starts; returns false
   // if none. Used for slowing down before turns.
   bool NextArc(double from_s_m, double& arc_start_s_m, double& radius_m) const;
+  // Every curved piece, in order of arc length.
+  struct Arc {
+    double start_s_m = 0.0, length_m = 0.0, radius_m = 0.0;
+  };
+  const std::vector<Arc>& Arcs() const { return arcs_; }
 
  private:
   struct Piece {
@@ -50,6 +55,7 @@ class Path {
   const Piece& PieceAt(double s_m) const;
   std::vector<Piece> pieces_;
   std::vector<double> vertex_s_;
+  std::vector<Arc> arcs_;
   double length_m_ = 0.0;
 };
 

@@ -1,0 +1,108 @@
+// Leg and person tracker of the paper's Section II-A (after Leigh et al. 2015, "Person tracking and
+// following with 2D laser scanners"): one constant-velocity Kalman filter per leg, GNN association
+// by Munkres on a gated distance cost, person initiation from pairs of leg tracks, deletion by
+// covariance and confidence. Tracks live in the odometry frame.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/tracking/kalman.hpp"
+#include "core/tracking/local_grid.hpp"
+#include "core/tracking/tracker_config.hpp"
+#include "core/types/people.hpp"
+#include "core/types/pose2.hpp"
+
+namespace mwf::tracking {
+
+// One scan's worth of tracker input. Positions are in the scan (sensor) frame.
+struct TrackerInput {
+  double stamp_s = 0.0;
+  Pose2 scan_in_odom;                          // pose of the sensor frame in the odometry frame
+                                               // (identity when there is no odometry)
+  std::vector<LegDetection> legs;              // clusters classified as legs (confidence ≥ γ)
+  std::vector<Eigen::Vector2d> static_points;  // points of clusters classified non-leg (< γ)
+};
+
+struct LegTrack {
+  std::uint32_t id = 0;
+  LegKalman filter;
+  double confidence = 0.0;
+  bool matched = false;          // had a detection at the last accepted scan
+  std::uint32_t person_id = 0;   // 0 = not part of a person
+};
+
+struct TrackerStats {
+  std::uint64_t scans_accepted = 0;
+  std::uint64_t scans_skipped_time = 0;     // stamp not after the previous one, or non-finite
+  std::uint64_t scans_skipped_pose = 0;     // non-finite scan pose
+  std::uint64_t resets = 0;                 // gaps larger than max_time_gap_s
+  std::uint64_t detections_dropped = 0;     // non-finite detection positions or confidences
+  std::uint64_t people_started = 0;
+};
+
+class Tracker {
+ public:
+  explicit Tracker(const TrackerConfig& config = {});
+
+  // Processes one scan. Returns false (and changes nothing but the counters) when the scan is
+  // skipped: stamp non-finite or not later than the last accepted one, or a non-finite pose.
+  // A gap above max_time_gap_s first drops every track (ids keep counting), then runs the scan.
+  bool Update(const TrackerInput& input);
+
+  // Confirmed people in the odometry frame, sorted by id: position = midpoint of the two legs'
+  // estimates (the one leg's when the other is lost), covariance = mean position covariance / 4 for
+  // two legs, confidence = mean leg confidence.
+  std::vector<PersonTrack> People() const;
+  const std::vector<LegTrack>& Legs() const { return legs_; }
+  const TrackerStats& Stats() const { return stats_; }
+  const TrackerConfig& Config() const { return config_; }
+  // True when the local grid marks the cell of p (odometry frame) free of static objects.
+  bool IsFree(const Eigen::Vector2d& p_in_odom) const { return grid_.IsFree(p_in_odom, last_stamp_); }
+
+ private:
+  struct Person {
+    std::uint32_t id = 0;
+    std::uint32_t legs[2] = {0, 0};   // leg track ids, 0 = none
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
+    double confidence = 0.0;
+    double last_leg_stamp_s = 0.0;  // last time it had at least one leg track
+  };
+  struct Candidate {
+    Eigen::Vector2d anchor_a, anchor_b;  // positions of the two legs when they became a pair
+  };
+
+  void Reset();
+  void AssociateAndUpdate(const std::vector<LegDetection>& dets_odom, double dt_s);
+  void DeleteLegs();
+  void UpdatePeople(double dt_s);
+  void StartPeople();
+  LegTrack* FindLeg(std::uint32_t id);
+  const LegTrack* FindLeg(std::uint32_t id) const;
+  std::uint32_t NearestFreeLeg(const Eigen::Vector2d& p, double max_dist) const;
+  void RefreshPerson(Person& p) const;
+
+  TrackerConfig config_;
+  LocalGrid grid_;
+  std::vector<LegTrack> legs_;
+  std::vector<Person> people_;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Candidate> candidates_;
+  std::uint32_t next_leg_id_ = 1;
+  std::uint32_t next_person_id_ = 1;
+  bool has_stamp_ = false;
+  double last_stamp_ = 0.0;
+  std::uint64_t scans_since_prune_ = 0;
+  TrackerStats stats_;
+};
+
+// Expresses odometry-frame people in another frame whose pose in the odometry frame is
+// frame_in_odom (e.g. the scan frame, for the people filter): positions, velocities, covariances.
+std::vector<PersonTrack> PeopleInFrame(const std::vector<PersonTrack>& people_in_odom, const Pose2& frame_in_odom);
+
+}  // namespace mwf::tracking

@@ -1,0 +1,46 @@
+#include "core/tracking/tracker_config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mwf::tracking {
+namespace {
+
+TrackerConfig Load(const std::string& text) {
+  const config::Document d = config::LoadString(text, "tracker.yaml");
+  config::MapReader r(d.root, d.file);
+  return LoadTrackerConfig(r);
+}
+
+TEST(TrackerConfig, DefaultsAreTableII) {
+  const TrackerConfig c;
+  EXPECT_EQ(c.delta_m, 0.5);
+  EXPECT_EQ(c.epsilon, 0.9);
+  EXPECT_EQ(c.c_min, 0.1);
+  EXPECT_EQ(c.kalman.q, 0.05);
+  EXPECT_EQ(c.kalman.r, 0.1);
+  EXPECT_EQ(c.kalman.p0, 0.05);
+}
+
+TEST(TrackerConfig, ReadsKeysAndKeepsDefaults) {
+  const TrackerConfig c = Load("delta_m: 0.7\nq: 0.02\nreference_period_s: 0.1\ngrid:\n  resolution_m: 0.05\n");
+  EXPECT_EQ(c.delta_m, 0.7);
+  EXPECT_EQ(c.kalman.q, 0.02);
+  EXPECT_EQ(c.kalman.reference_period_s, 0.1);
+  EXPECT_EQ(c.grid.resolution_m, 0.05);
+  EXPECT_EQ(c.epsilon, 0.9);
+}
+
+TEST(TrackerConfig, RejectsBadValuesAndUnknownKeys) {
+  try {
+    Load("epsilon: -1\n");
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("epsilon"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Load("c_min: 1.5\n"), config::ConfigError);
+  EXPECT_THROW(Load("gate: 0.3\n"), config::ConfigError);
+  EXPECT_THROW(Load("grid: {size: 3}\n"), config::ConfigError);
+}
+
+}  // namespace
+}  // namespace mwf::tracking

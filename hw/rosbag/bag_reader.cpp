@@ -193,6 +193,7 @@ struct BagReaderState {
     bool have_header = false;
     std::uint64_t index_pos = 0;
     std::uint32_t chunk_count = 0, conn_count = 0;
+    std::size_t chunk_infos = 0;
     while (pos < file_size) {
       const std::uint64_t rec = pos;
       std::uint32_t hlen = 0, dlen = 0;
@@ -219,7 +220,7 @@ struct BagReaderState {
           index_pos = Int<std::uint64_t>(header, "index_pos", rec);
           conn_count = Int<std::uint32_t>(header, "conn_count", rec);
           chunk_count = Int<std::uint32_t>(header, "chunk_count", rec);
-          if (index_pos != 0 && index_pos >= file_size) {
+          if (index_pos != 0 && (index_pos > file_size || (index_pos == file_size && conn_count + chunk_count > 0))) {
             Fail(rec, "bag header puts the index at byte " + std::to_string(index_pos) + " but the file has " +
                           std::to_string(file_size) + " bytes (truncated?)");
           }
@@ -241,9 +242,11 @@ struct BagReaderState {
           AddConnection(header, data, rec);
           break;
         }
-        case internal::kOpIndexData:
         case internal::kOpChunkInfo:
-          break;  // the index is rebuilt from the chunks themselves
+          ++chunk_infos;
+          break;  // the index is rebuilt from the chunks themselves; chunk infos are only counted
+        case internal::kOpIndexData:
+          break;
         default:
           Fail(rec, "unknown record op " + std::to_string(op) + " (expected 0x02..0x07)");
       }
@@ -253,6 +256,10 @@ struct BagReaderState {
     if (index_pos != 0 && chunks.size() != chunk_count) {
       Fail(internal::kMagicSize, "bag header announces " + std::to_string(chunk_count) + " chunks, the file holds " +
                                      std::to_string(chunks.size()));
+    }
+    if (index_pos != 0 && chunk_infos != chunk_count) {
+      Fail(file_size, "expected " + std::to_string(chunk_count) + " chunk info records at the end of the file, found " +
+                          std::to_string(chunk_infos) + " (truncated?)");
     }
     if (index_pos != 0 && connections.size() != conn_count) {
       Fail(internal::kMagicSize, "bag header announces " + std::to_string(conn_count) +

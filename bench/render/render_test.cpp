@@ -1,0 +1,204 @@
+// Tests of the OSMesa canvas: pixel colours at known places, grids as textures, overlays, PNG
+// round trip, determinism and clear errors.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "bench/render/canvas.hpp"
+#include "bench/render/overlay.hpp"
+#include "bench/render/scene.hpp"
+
+namespace mwf::render {
+namespace {
+
+Bounds Box(double x0, double y0, double x1, double y1) {
+  Bounds b;
+  b.Add(Eigen::Vector2d(x0, y0));
+  b.Add(Eigen::Vector2d(x1, y1));
+  return b;
+}
+
+// The pixel under a world point.
+Rgba PixelAt(const Canvas& c, const Image& img, double x, double y) {
+  const Eigen::Vector2d p = c.WorldToPixel({x, y});
+  return img.At(static_cast<int>(p.x()), static_cast<int>(p.y()));
+}
+
+Image TinyScene() {
+  Canvas c(100, 100);
+  c.SetView(Box(0, 0, 10, 10), 0);
+  c.FillPolygon({{1, 1}, {3, 1}, {3, 3}, {1, 3}}, colors::kRed);
+  c.DrawLine({5, 5}, {9, 5}, colors::kBlue, 3.0);
+  c.FillCircle({7, 8}, 1.0, colors::kGreen);
+  c.DrawScaleBar(1.0);
+  return c.Read();
+}
+
+TEST(Canvas, TinySceneHasExpectedColoursAtKnownPixels) {
+  Canvas c(100, 100);
+  c.SetView(Box(0, 0, 10, 10), 0);
+  EXPECT_DOUBLE_EQ(c.PixelsPerMetre(), 10.0);
+  const Image img = TinyScene();
+  // World (2,2) → pixel (20, 80): y up in the world, down in the image.
+  EXPECT_EQ(img.At(20, 80), colors::kRed);
+  EXPECT_EQ(img.At(50, 20), colors::kWhite);
+  EXPECT_EQ(PixelAt(c, img, 7.0, 5.0), colors::kBlue);
+  EXPECT_EQ(PixelAt(c, img, 7.0, 5.5), colors::kWhite);  // 3 px wide line = ±0.15 m
+  EXPECT_EQ(PixelAt(c, img, 7.0, 8.0), colors::kGreen);
+  EXPECT_EQ(PixelAt(c, img, 7.95, 8.95), colors::kWhite);  // outside the unit disc
+  EXPECT_EQ(img.At(0, 0).a, 255);
+}
+
+TEST(Canvas, ViewKeepsAspectAndCentres) {
+  Canvas c(200, 100);
+  c.SetView(Box(0, 0, 10, 10), 0);  // 10 px/m, centred horizontally
+  EXPECT_DOUBLE_EQ(c.PixelsPerMetre(), 10.0);
+  const Eigen::Vector2d p = c.WorldToPixel({0, 0});
+  EXPECT_DOUBLE_EQ(p.x(), 50.0);
+  EXPECT_DOUBLE_EQ(p.y(), 100.0);
+  const Eigen::Vector2d w = c.PixelToWorld({150.0, 0.0});
+  EXPECT_NEAR(w.x(), 10.0, 1e-12);
+  EXPECT_NEAR(w.y(), 10.0, 1e-12);
+}
+
+TEST(Canvas, ConcavePolygonLeavesNotchEmpty) {
+  Canvas c(100, 100);
+  c.SetView(Box(0, 0, 10, 10), 0);
+  // An L: the square [1,9]² minus its top-right quarter [5,9]².
+  c.FillPolygon({{1, 1}, {9, 1}, {9, 5}, {5, 5}, {5, 9}, {1, 9}}, colors::kBlack);
+  const Image img = c.Read();
+  EXPECT_EQ(PixelAt(c, img, 3, 3), colors::kBlack);
+  EXPECT_EQ(PixelAt(c, img, 7, 3), colors::kBlack);
+  EXPECT_EQ(PixelAt(c, img, 3, 7), colors::kBlack);
+  EXPECT_EQ(PixelAt(c, img, 7, 7), colors::kWhite);
+}
+
+TEST(Canvas, GridIsDrawnWithTrinaryColours) {
+  OccupancyGrid g(1.0, Pose2{0, 0, 0}, 4, 4);
+  g.at(1, 2) = 0.9f;  // occupied
+  g.at(0, 0) = 0.0f;  // free; the rest unknown
+  Canvas c(40, 40, colors::kMagenta);
+  c.SetView(GridBounds(g), 0);
+  c.DrawGrid(g);
+  const Image img = c.Read();
+  EXPECT_EQ(PixelAt(c, img, 1.5, 2.5), colors::kBlack);
+  EXPECT_EQ(PixelAt(c, img, 0.5, 0.5), colors::kWhite);
+  EXPECT_EQ(PixelAt(c, img, 3.5, 3.5), colors::kLightGrey);
+  EXPECT_EQ(img.At(15, 15), colors::kBlack);  // cell (1,2) spans pixels x 10..19, y 10..19
+}
+
+TEST(Canvas, GridTransformPlacesCells) {
+  OccupancyGrid g(1.0, Pose2{0, 0, 0}, 2, 1);
+  g.at(1, 0) = 1.0f;  // the cell [1,2]×[0,1]
+  Canvas c(40, 40);
+  c.SetView(Box(-2, -2, 2, 2), 0);
+  c.DrawGrid(g, GridStyle::OccupiedOnly(colors::kBlue), Pose2{0, 0, M_PI / 2});  // → [-1,0]×[1,2]
+  const Image img = c.Read();
+  EXPECT_EQ(PixelAt(c, img, -0.5, 1.5), colors::kBlue);
+  EXPECT_EQ(PixelAt(c, img, 1.5, 0.5), colors::kWhite);
+}
+
+TEST(Canvas, ThinWallSurvivesDownscaling) {
+  OccupancyGrid g(0.01, Pose2{0, 0, 0}, 1000, 1000);
+  for (int ix = 0; ix < 1000; ++ix) g.at(ix, 503) = 1.0f;  // one cell thick, at y = 5.03 m
+  Canvas c(100, 100);
+  c.SetView(GridBounds(g), 0);
+  c.DrawGrid(g, GridStyle::OccupiedOnly(colors::kBlack));
+  const Image img = c.Read();
+  int black = 0;
+  for (int y = 0; y < 100; ++y) black += img.At(50, y) == colors::kBlack;
+  EXPECT_EQ(black, 1);
+  EXPECT_EQ(PixelAt(c, img, 5.0, 5.035), colors::kBlack);
+}
+
+TEST(Overlay, GroundTruthRedEstimateBlue) {
+  OccupancyGrid gt(0.1, Pose2{0, 0, 0}, 20, 20), est(0.1, Pose2{0, 0, 0}, 20, 20);
+  for (int i = 0; i < 20; ++i) {
+    gt.at(i, 5) = 1.0f;    // wall at y = 0.5..0.6 in both
+    est.at(i, 5) = 1.0f;
+    gt.at(2, i) = 1.0f;    // only in the ground truth
+    est.at(15, i) = 1.0f;  // only in the estimate (a ghost)
+  }
+  OverlayOptions o;
+  o.pixels_per_m = 100.0;
+  o.margin_px = 0;
+  o.scale_bar = false;
+  const Image img = RenderOverlay(gt, est, {}, o);
+  ASSERT_EQ(img.width, 200);
+  ASSERT_EQ(img.height, 200);
+  auto at = [&](double x, double y) { return img.At(static_cast<int>(x * 100), static_cast<int>(200 - y * 100)); };
+  EXPECT_EQ(at(0.25, 1.5), colors::kRed);
+  EXPECT_EQ(at(1.55, 1.5), colors::kBlue);
+  EXPECT_EQ(at(1.0, 0.55), colors::kBlue);  // estimate drawn over matching ground truth
+  EXPECT_EQ(at(1.0, 1.5), colors::kWhite);
+}
+
+TEST(Scene, GeometryDrawsWallsSolidsPosts) {
+  world::Geometry g;
+  world::Wall wall;
+  wall.points = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  wall.closed = true;
+  g.walls.push_back(wall);
+  world::Solid box;
+  box.points = {{2, 2}, {4, 2}, {4, 4}, {2, 4}};
+  g.solids.push_back(box);
+  world::Post post;
+  post.center = {7, 7};
+  post.radius_m = 0.3;
+  g.posts.push_back(post);
+  const Bounds b = GeometryBounds(g);
+  EXPECT_DOUBLE_EQ(b.max.x(), 10.0);
+  Canvas c(110, 110);
+  c.SetView(b, 5);
+  DrawGeometry(c, g);
+  const Image img = c.Read();
+  EXPECT_EQ(PixelAt(c, img, 3, 3), colors::kGrey);
+  EXPECT_EQ(PixelAt(c, img, 7, 7), colors::kBlack);
+  EXPECT_EQ(PixelAt(c, img, 5, 0.0), colors::kBlack);
+  EXPECT_EQ(PixelAt(c, img, 5, 5), colors::kWhite);
+}
+
+TEST(Canvas, SameInputGivesSamePngBytes) {
+  const auto a = EncodePng(TinyScene());
+  const auto b = EncodePng(TinyScene());
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a.size(), 60u);
+}
+
+TEST(Canvas, InterleavedCanvasesKeepTheirPixels) {
+  Canvas a(50, 50), b(50, 50);
+  a.SetView(Box(0, 0, 5, 5), 0);
+  b.SetView(Box(0, 0, 5, 5), 0);
+  a.FillPolygon({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, colors::kRed);
+  b.Clear(colors::kBlue);
+  a.FillPolygon({{3, 3}, {5, 3}, {5, 5}, {3, 5}}, colors::kGreen);
+  const Image ia = a.Read(), ib = b.Read();
+  EXPECT_EQ(PixelAt(a, ia, 1, 1), colors::kRed);
+  EXPECT_EQ(PixelAt(a, ia, 4, 4), colors::kGreen);
+  EXPECT_EQ(PixelAt(a, ia, 4, 1), colors::kWhite);
+  EXPECT_EQ(PixelAt(b, ib, 1, 1), colors::kBlue);
+}
+
+TEST(Png, WriteReadRoundTrip) {
+  const Image img = TinyScene();
+  const std::string path = (std::filesystem::temp_directory_path() / "mwf_render_test.png").string();
+  WritePng(img, path);
+  const Image back = ReadPng(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(back.width, img.width);
+  EXPECT_EQ(back.rgba, img.rgba);
+}
+
+TEST(Png, ErrorsAreClear) {
+  EXPECT_THROW(ReadPng("/nonexistent/x.png"), RenderError);
+  EXPECT_THROW(WritePng(TinyScene(), "/nonexistent/dir/x.png"), RenderError);
+  EXPECT_THROW(Canvas(0, 10), RenderError);
+  EXPECT_THROW(Canvas(100000, 10), RenderError);
+  Canvas c(10, 10);
+  EXPECT_THROW(c.SetView(Bounds{}), RenderError);
+  EXPECT_THROW(c.DrawPoints({{0, 0}}, std::vector<Rgba>{}), RenderError);
+}
+
+}  // namespace
+}  // namespace mwf::render

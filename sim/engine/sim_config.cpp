@@ -1,0 +1,135 @@
+#include "sim/engine/sim_config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/scenario/scenario.hpp"
+
+namespace mwf::sim {
+namespace {
+
+DriverConfig LoadDriverConfig(config::MapReader& r, DriverConfig c) {
+  const auto positive = [&r](const char* key, double& v) {
+    r.Optional(key, v);
+    r.Expect(v > 0.0, key, "a number > 0");
+  };
+  positive("lookahead_m", c.lookahead_m);
+  positive("gain_per_s", c.gain_per_s);
+  r.Optional("stop_gap_m", c.stop_gap_m);
+  r.Expect(c.stop_gap_m >= 0.0 && c.stop_gap_m < c.lookahead_m, "stop_gap_m", "a gap in [0, lookahead_m)");
+  positive("turn_in_place_rad", c.turn_in_place_rad);
+  r.Optional("people_stop_distance_m", c.people_stop_distance_m);
+  r.Expect(c.people_stop_distance_m >= 0.0, "people_stop_distance_m", "a distance >= 0");
+  r.Optional("people_stop_half_width_m", c.people_stop_half_width_m);
+  r.Expect(c.people_stop_half_width_m >= 0.0, "people_stop_half_width_m", "a distance >= 0");
+  r.Finish();
+  return c;
+}
+
+}  // namespace
+
+int TicksPerPeriod(double physics_rate_hz, double rate_hz, const std::string& what) {
+  const double ticks = physics_rate_hz / rate_hz;
+  const long rounded = std::lround(ticks);
+  if (rounded < 1 || std::abs(ticks - static_cast<double>(rounded)) > 1e-9)
+    throw config::ConfigError(what + " (" + std::to_string(rate_hz) + " Hz) must divide sim.physics_rate_hz (" +
+                              std::to_string(physics_rate_hz) + " Hz) into a whole number of steps");
+  return static_cast<int>(rounded);
+}
+
+SimConfig LoadSimConfig(const YAML::Node& parameters, const std::string& file, SimConfig c) {
+  const YAML::Node root = parameters.IsDefined() && !parameters.IsNull() ? parameters : YAML::Node(YAML::NodeType::Map);
+  config::MapReader params(root, file, "parameters");
+  {
+    auto r = params.Child("sim");
+    r.Optional("physics_rate_hz", c.physics_rate_hz);
+    r.Expect(c.physics_rate_hz >= 20.0 && c.physics_rate_hz <= 10000.0, "physics_rate_hz", "a rate in [20, 10000] Hz");
+    r.Finish();
+  }
+  {
+    auto r = params.Child("robot");
+    c.robot = LoadRobotConfig(r, c.robot);
+  }
+  {
+    auto r = params.Child("laser");
+    c.laser = LoadLaserConfig(r, c.laser);
+  }
+  {
+    auto r = params.Child("odometry");
+    c.odometry = LoadOdometryConfig(r, c.odometry);
+  }
+  {
+    auto r = params.Child("driver");
+    c.driver = LoadDriverConfig(r, c.driver);
+  }
+  const auto where = [&](const char* key) { return file + ": parameters." + key; };
+  try {
+    TicksPerPeriod(c.physics_rate_hz, c.laser.rate_hz, "laser.rate_hz");
+  } catch (const config::ConfigError& e) {
+    throw config::ConfigError(where("laser.rate_hz") + ": " + e.what());
+  }
+  try {
+    TicksPerPeriod(c.physics_rate_hz, c.odometry.rate_hz, "odometry.rate_hz");
+  } catch (const config::ConfigError& e) {
+    throw config::ConfigError(where("odometry.rate_hz") + ": " + e.what());
+  }
+  return c;
+}
+
+SimConfig SimConfigFor(const scenario::Scenario& s) {
+  SimConfig base;
+  base.robot = DingoConfig(s.robot.type == scenario::RobotType::kDingoO ? BaseType::kDingoO : BaseType::kDingoD);
+  base.robot.length_m = s.robot.footprint.length_m;
+  base.robot.width_m = s.robot.footprint.width_m;
+  return LoadSimConfig(s.parameters, s.parameters_file.empty() ? s.file : s.parameters_file, base);
+}
+
+YAML::Node SimConfigToYaml(const SimConfig& c) {
+  YAML::Node n;
+  n["sim"]["physics_rate_hz"] = c.physics_rate_hz;
+  YAML::Node r = n["robot"];
+  r["length_m"] = c.robot.length_m;
+  r["width_m"] = c.robot.width_m;
+  r["mass_kg"] = c.robot.mass_kg;
+  r["max_speed_mps"] = c.robot.max_speed_mps;
+  r["max_accel_mps2"] = c.robot.max_accel_mps2;
+  r["max_yaw_rate_rps"] = c.robot.max_yaw_rate_rps;
+  r["max_yaw_accel_rps2"] = c.robot.max_yaw_accel_rps2;
+  r["command_timeout_s"] = c.robot.command_timeout_s;
+  YAML::Node l = n["laser"];
+  l["frame_id"] = c.laser.frame_id;
+  l["fov_deg"] = c.laser.fov_deg;
+  l["resolution_deg"] = c.laser.resolution_deg;
+  l["rate_hz"] = c.laser.rate_hz;
+  l["range_min_m"] = c.laser.range_min_m;
+  l["range_max_m"] = c.laser.range_max_m;
+  l["noise"] = RangeNoiseName(c.laser.noise);
+  l["noise_near_bound_m"] = c.laser.noise_near_bound_m;
+  l["noise_far_bound_m"] = c.laser.noise_far_bound_m;
+  l["noise_near_limit_m"] = c.laser.noise_near_limit_m;
+  l["quantum_m"] = c.laser.quantum_m;
+  l["mount"]["x"] = c.laser.mount.x;
+  l["mount"]["y"] = c.laser.mount.y;
+  l["mount"]["theta"] = c.laser.mount.theta;
+  YAML::Node o = n["odometry"];
+  o["rate_hz"] = c.odometry.rate_hz;
+  o["trans_scale_mean"] = c.odometry.trans_scale_mean;
+  o["trans_scale_sigma"] = c.odometry.trans_scale_sigma;
+  o["trans_noise_m_per_sqrt_m"] = c.odometry.trans_noise_m_per_sqrt_m;
+  o["rot_scale_mean"] = c.odometry.rot_scale_mean;
+  o["rot_scale_sigma"] = c.odometry.rot_scale_sigma;
+  o["rot_noise_rad_per_sqrt_rad"] = c.odometry.rot_noise_rad_per_sqrt_rad;
+  o["drift_mean_rad_per_m"] = c.odometry.drift_mean_rad_per_m;
+  o["drift_sigma_rad_per_m"] = c.odometry.drift_sigma_rad_per_m;
+  o["drift_noise_rad_per_sqrt_m"] = c.odometry.drift_noise_rad_per_sqrt_m;
+  YAML::Node d = n["driver"];
+  d["lookahead_m"] = c.driver.lookahead_m;
+  d["gain_per_s"] = c.driver.gain_per_s;
+  d["stop_gap_m"] = c.driver.stop_gap_m;
+  d["turn_in_place_rad"] = c.driver.turn_in_place_rad;
+  d["people_stop_distance_m"] = c.driver.people_stop_distance_m;
+  d["people_stop_half_width_m"] = c.driver.people_stop_half_width_m;
+  return n;
+}
+
+}  // namespace mwf::sim

@@ -1,0 +1,76 @@
+#include "core/slam/graph/graph_slam.hpp"
+
+#include <cmath>
+
+namespace mwf::slam::graph {
+
+GraphSlam::GraphSlam(const GraphSlamConfig& config) : config_(config), local_(config), pose_graph_(config) {
+  ValidateGraphSlamConfig(config);
+}
+
+void GraphSlam::AddScan(const LaserScan& scan, const Odometry& odom) {
+  const bool finite_odom = std::isfinite(odom.pose.x) && std::isfinite(odom.pose.y) && std::isfinite(odom.pose.theta);
+  if (CheckScanConsistency(scan) || !std::isfinite(scan.stamp_s) || !finite_odom ||
+      (have_stamp_ && scan.stamp_s < last_stamp_s_)) {
+    ++scans_skipped_;
+    return;
+  }
+  have_stamp_ = true;
+  last_stamp_s_ = scan.stamp_s;
+  const RangeData data = ScanToRangeData(scan, config_.laser_in_base, config_.preprocess);
+  LocalTrajectoryBuilder::Result r = local_.AddRangeData(scan.stamp_s, data, odom.pose);
+  if (r.matched) ++scans_matched_;
+  if (r.match_rejected) ++local_matches_rejected_;
+  int node = scans_.empty() ? -1 : scans_.back().node;
+  if (r.inserted) {
+    node = pose_graph_.AddNode(scan.stamp_s, r.local_pose, std::move(r.matching_points), r.insertion, local_.submaps());
+  }
+  scans_.push_back({scan.stamp_s, r.local_pose, node});
+}
+
+void GraphSlam::Finish() { pose_graph_.Optimize(); }
+
+Pose2 GraphSlam::GlobalPose(const ScanPose& s) const {
+  if (s.node < 0) return pose_graph_.LocalToGlobal(s.local_pose);
+  // Carry the scan with its node: global(node) ∘ local(node)⁻¹ ∘ local(scan).
+  return pose_graph_.NodeGlobalPose(s.node) * Between(pose_graph_.NodeLocalPose(s.node), s.local_pose);
+}
+
+Pose2 GraphSlam::CurrentPose() const { return scans_.empty() ? Pose2{} : GlobalPose(scans_.back()); }
+
+std::vector<StampedPose> GraphSlam::Trajectory() const {
+  std::vector<StampedPose> out;
+  out.reserve(scans_.size());
+  for (const ScanPose& s : scans_) out.push_back({s.stamp_s, GlobalPose(s)});
+  return out;
+}
+
+OccupancyGrid GraphSlam::Map() const { return pose_graph_.AssembleMap(config_.map_resolution_m); }
+
+SlamStats GraphSlam::Stats() const {
+  const PoseGraphCounters& c = pose_graph_.counters();
+  SlamStats s;
+  s.values = {{"scans_processed", static_cast<double>(scans_.size())},
+              {"scans_skipped", static_cast<double>(scans_skipped_)},
+              {"scans_matched", static_cast<double>(scans_matched_)},
+              {"local_matches_rejected_low_score", static_cast<double>(local_matches_rejected_)},
+              {"nodes", static_cast<double>(pose_graph_.num_nodes())},
+              {"submaps", static_cast<double>(pose_graph_.num_submaps())},
+              {"loop_closure_searches", static_cast<double>(c.loop_closure_searches)},
+              {"loop_closures_accepted", static_cast<double>(c.loop_closures_accepted)},
+              {"loop_closures_rejected_low_score", static_cast<double>(c.loop_closures_rejected_low_score)},
+              {"global_searches", static_cast<double>(c.global_searches)},
+              {"global_closures_accepted", static_cast<double>(c.global_closures_accepted)},
+              {"optimizations", static_cast<double>(c.optimizations)}};
+  return s;
+}
+
+}  // namespace mwf::slam::graph
+
+namespace mwf::slam {
+
+std::unique_ptr<Slam> MakeGraphSlam(const graph::GraphSlamConfig& config) {
+  return std::make_unique<graph::GraphSlam>(config);
+}
+
+}  // namespace mwf::slam

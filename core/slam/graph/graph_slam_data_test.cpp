@@ -1,0 +1,65 @@
+// Real-data test: graph SLAM on the first part of the Intel Research Lab CARMEN log with seeded
+// odometry drift (the protocol of shared/data/README.md, reimplemented here with mwf::Rng).
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "core/slam/graph/graph_slam.hpp"
+#include "core/slam/graph/testing/ate.hpp"
+#include "core/slam/graph/testing/carmen_text.hpp"
+#include "core/types/rng.hpp"
+
+namespace mwf::slam::graph {
+namespace {
+
+std::string ReadGzip(const std::string& path) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  std::string out;
+  if (f == nullptr) return out;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  gzclose(f);
+  return out;
+}
+
+TEST(GraphSlamData, IntelFirstScansBeatOdometry) {
+  const std::string path = MWF_SHARED_DIR "/data/carmen/intel-corrected.log.gz";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "../shared/data absent: " << path;
+  std::vector<testing::CarmenScan> scans = testing::ParseCarmenText(ReadGzip(path), 50.0);
+  ASSERT_GT(scans.size(), 400u);
+  scans.resize(400);
+  // Drifting odometry as carmen_degrade.py: per step noise k_t = 0.05, k_r = 0.05, k_rt = 0.02.
+  Rng rng(1, "intel-odometry");
+  std::vector<Pose2> ref, odom, est;
+  Pose2 o = scans[0].laser_pose;
+  GraphSlamConfig config;
+  config.map_resolution_m = 0.05;
+  config.submaps.num_range_data = 30;
+  config.motion_filter.max_distance_m = 0.0;
+  GraphSlam slam(config);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    if (i > 0) {
+      Pose2 d = Between(scans[i - 1].laser_pose, scans[i].laser_pose);
+      const double dist = std::hypot(d.x, d.y);
+      d.x += rng.Normal(0, 0.05 * dist);
+      d.y += rng.Normal(0, 0.05 * dist);
+      d.theta += rng.Normal(0, 0.05 * std::abs(d.theta) + 0.02 * dist);
+      o = o * d;
+    }
+    ref.push_back(scans[i].laser_pose);
+    odom.push_back(o);
+    slam.AddScan(scans[i].scan, Odometry{scans[i].scan.stamp_s, o, {}});
+  }
+  slam.Finish();
+  for (const StampedPose& p : slam.Trajectory()) est.push_back(p.pose);
+  ASSERT_EQ(est.size(), ref.size());
+  const double odom_ate = testing::AlignedAte(ref, odom), slam_ate = testing::AlignedAte(ref, est);
+  std::cout << "intel first 400 scans: odometry ATE " << odom_ate << " m, graph SLAM ATE " << slam_ate << " m\n";
+  EXPECT_LT(slam_ate, 0.5 * odom_ate);
+}
+
+}  // namespace
+}  // namespace mwf::slam::graph

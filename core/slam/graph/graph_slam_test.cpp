@@ -1,0 +1,156 @@
+#include "core/slam/graph/graph_slam.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/slam/graph/testing/ate.hpp"
+#include "core/slam/graph/testing/ray_caster.hpp"
+#include "core/types/rng.hpp"
+
+namespace mwf::slam::graph {
+namespace {
+
+using testing::AddBox;
+using testing::Segment;
+
+// A ring corridor (3 m wide) around a block of rooms, with niches and pillars along it.
+std::vector<Segment> RingWorld() {
+  std::vector<Segment> w;
+  AddBox(w, 0, 0, 20, 14);
+  AddBox(w, 3, 3, 17, 11);
+  for (const double x : {6.0, 11.0, 14.5}) AddBox(w, x, 0.0, x + 0.4, 0.6);
+  for (const double x : {5.0, 9.5, 13.0}) AddBox(w, x, 13.3, x + 0.7, 14.0);
+  for (const double y : {5.0, 8.5}) AddBox(w, 0.0, y, 0.5, y + 0.5);
+  for (const double y : {4.0, 7.0, 9.5}) AddBox(w, 19.4, y, 20.0, y + 0.3);
+  AddBox(w, 8.0, 1.3, 8.3, 1.6);
+  return w;
+}
+
+// Ground-truth path: loops around the ring centre line (1.5 m from the outer wall), 0.1 m steps,
+// turning on the spot in 10° steps at the corners.
+std::vector<Pose2> RingPath(double laps) {
+  const std::vector<Eigen::Vector2d> corners = {{1.5, 1.5}, {18.5, 1.5}, {18.5, 12.5}, {1.5, 12.5}};
+  std::vector<Pose2> path;
+  Pose2 cur{1.5, 1.5, 0.0};
+  const double length = laps * 2 * (17.0 + 11.0);
+  double travelled = 0;
+  for (int leg = 0; travelled < length; ++leg) {
+    const Eigen::Vector2d b = corners[(leg + 1) % 4];
+    const double heading = std::atan2(b.y() - cur.y, b.x() - cur.x);
+    for (int k = 1; k <= 9; ++k) path.push_back({cur.x, cur.y, WrapAngle(cur.theta + (heading - cur.theta) * k / 9.0)});
+    cur.theta = heading;
+    const double d = (b - cur.Translation()).norm();
+    for (double s = 0.1; s <= d + 1e-9 && travelled < length; s += 0.1, travelled += 0.1) {
+      path.push_back({cur.x + s * std::cos(heading), cur.y + s * std::sin(heading), heading});
+    }
+    cur = path.back();
+  }
+  return path;
+}
+
+struct RunResult {
+  std::vector<Pose2> truth, odom, estimate;
+  SlamStats stats;
+  OccupancyGrid map;
+};
+
+GraphSlamConfig TestConfig() {
+  GraphSlamConfig c;
+  c.submaps.num_range_data = 25;
+  c.map_resolution_m = 0.05;
+  return c;
+}
+
+// Drives the path with drifting odometry (heading bias and noise) and runs graph SLAM on it.
+RunResult RunSlam(const std::vector<Segment>& world, const std::vector<Pose2>& path, const GraphSlamConfig& config,
+              double heading_bias_per_m, std::uint64_t seed) {
+  RunResult r;
+  GraphSlam slam(config);
+  Rng rng(seed, "graph-slam-test-odom");
+  Pose2 odom = path.front();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i > 0) {
+      Pose2 d = Between(path[i - 1], path[i]);
+      const double dist = std::hypot(d.x, d.y);
+      d.x *= 1.0 + 0.02 + rng.Normal(0, 0.01);
+      d.theta += heading_bias_per_m * dist + rng.Normal(0, 0.002 + 0.01 * std::abs(d.theta));
+      odom = odom * d;
+    }
+    const LaserScan scan = testing::MakeScan(world, path[i], 360, 1.5 * M_PI, 30.0, 0.1 * static_cast<double>(i));
+    slam.AddScan(scan, Odometry{scan.stamp_s, odom, {}});
+    r.truth.push_back(path[i]);
+    r.odom.push_back(odom);
+  }
+  slam.Finish();
+  for (const StampedPose& p : slam.Trajectory()) r.estimate.push_back(p.pose);
+  r.stats = slam.Stats();
+  r.map = slam.Map();
+  return r;
+}
+
+double Stat(const SlamStats& s, const std::string& name) {
+  for (const auto& [k, v] : s.values) {
+    if (k == name) return v;
+  }
+  return -1;
+}
+
+TEST(GraphSlam, RingWorldLoopCloses) {
+  const RunResult r = RunSlam(RingWorld(), RingPath(1.25), TestConfig(), 0.02, 1);
+  ASSERT_EQ(r.estimate.size(), r.truth.size());
+  const double odom_ate = testing::AlignedAte(r.truth, r.odom);
+  const double slam_ate = testing::AlignedAte(r.truth, r.estimate);
+  RecordProperty("odom_ate_m", std::to_string(odom_ate));
+  RecordProperty("slam_ate_m", std::to_string(slam_ate));
+  std::cout << "ring world: odometry ATE " << odom_ate << " m, graph SLAM ATE " << slam_ate << " m, loop closures "
+            << Stat(r.stats, "loop_closures_accepted") << "\n";
+  EXPECT_GT(odom_ate, 1.0);
+  EXPECT_LT(slam_ate, 0.1 * odom_ate);
+  EXPECT_GT(Stat(r.stats, "loop_closures_accepted"), 0);
+  EXPECT_GT(r.map.width, 0);
+}
+
+TEST(GraphSlam, FeaturelessCorridorStaysNearOdometry) {
+  std::vector<Segment> world = {{{-100, -1}, {100, -1}}, {{-100, 1}, {100, 1}}};
+  std::vector<Pose2> path;
+  for (int i = 0; i < 150; ++i) path.push_back({0.1 * i, 0.0, 0.0});
+  const RunResult r = RunSlam(world, path, TestConfig(), 0.0, 2);
+  ASSERT_EQ(r.estimate.size(), path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(r.estimate[i].x) && std::isfinite(r.estimate[i].y) && std::isfinite(r.estimate[i].theta));
+    // Along the corridor only odometry informs the estimate; across it the walls do.
+    EXPECT_LT(std::abs(r.estimate[i].x - r.odom[i].x), 0.3) << i;
+    EXPECT_LT(std::abs(r.estimate[i].y), 0.1) << i;
+  }
+}
+
+TEST(GraphSlam, SameInputSameResult) {
+  const auto path = RingPath(0.3);
+  const RunResult a = RunSlam(RingWorld(), path, TestConfig(), 0.02, 3);
+  const RunResult b = RunSlam(RingWorld(), path, TestConfig(), 0.02, 3);
+  ASSERT_EQ(a.estimate.size(), b.estimate.size());
+  for (std::size_t i = 0; i < a.estimate.size(); ++i) {
+    ASSERT_EQ(a.estimate[i].x, b.estimate[i].x);
+    ASSERT_EQ(a.estimate[i].theta, b.estimate[i].theta);
+  }
+  EXPECT_EQ(a.map.cells, b.map.cells);
+}
+
+TEST(GraphSlam, BadScansAreSkippedAndCounted) {
+  GraphSlam slam(TestConfig());
+  const auto world = RingWorld();
+  LaserScan good = testing::MakeScan(world, Pose2{1.5, 1.5, 0}, 360, 1.5 * M_PI, 30.0, 1.0);
+  slam.AddScan(good, Odometry{1.0, Pose2{1.5, 1.5, 0}, {}});
+  LaserScan bad = good;
+  bad.ranges.resize(bad.ranges.size() - 3);  // header no longer matches the range count
+  bad.stamp_s = 2.0;
+  slam.AddScan(bad, Odometry{2.0, Pose2{1.5, 1.5, 0}, {}});
+  LaserScan old = good;
+  old.stamp_s = 0.5;  // time going backwards
+  slam.AddScan(old, Odometry{0.5, Pose2{1.5, 1.5, 0}, {}});
+  EXPECT_EQ(Stat(slam.Stats(), "scans_skipped"), 2);
+  EXPECT_EQ(slam.Trajectory().size(), 1u);
+  EXPECT_EQ(slam.Name(), "graph");
+}
+
+}  // namespace
+}  // namespace mwf::slam::graph

@@ -1,0 +1,65 @@
+#include "core/slam/graph/local_trajectory_builder.hpp"
+
+#include <cmath>
+
+#include "core/slam/graph/scan_matching.hpp"
+
+namespace mwf::slam::graph {
+
+LocalTrajectoryBuilder::LocalTrajectoryBuilder(const GraphSlamConfig& config)
+    : config_(config), submaps_(config.submaps) {}
+
+bool LocalTrajectoryBuilder::MotionFilterPasses(double stamp_s, const Pose2& pose) const {
+  if (!last_inserted_pose_) return true;
+  const MotionFilterConfig& m = config_.motion_filter;
+  const Pose2 d = Between(*last_inserted_pose_, pose);
+  return stamp_s - last_inserted_stamp_s_ > m.max_time_s || std::hypot(d.x, d.y) > m.max_distance_m ||
+         std::abs(d.theta) > m.max_angle_rad;
+}
+
+LocalTrajectoryBuilder::Result LocalTrajectoryBuilder::AddRangeData(double stamp_s, const RangeData& data,
+                                                                    const Pose2& odom_pose) {
+  Result result;
+  // Predict from the odometry increment; the local frame starts at the first odometry pose.
+  const Pose2 prediction = last_local_ ? *last_local_ * Between(*last_odom_, odom_pose) : odom_pose;
+  PointCloud points = AdaptiveVoxelFilter(data.returns, config_.preprocess.adaptive_max_length_m,
+                                          config_.preprocess.adaptive_min_num_points,
+                                          config_.preprocess.adaptive_max_range_m);
+  Pose2 pose = prediction;
+  const Submap* matching = submaps_.matching();
+  constexpr std::size_t kMinPointsToMatch = 3;
+  if (matching != nullptr && points.size() >= kMinPointsToMatch) {
+    const Pose2 to_submap = matching->local_pose.Inverse();
+    const Pose2 predicted_in_submap = to_submap * prediction;
+    Pose2 estimate = predicted_in_submap;
+    if (config_.real_time_matcher.enabled) {
+      estimate = RealTimeCorrelativeMatch(matching->coarse, points, predicted_in_submap, config_.real_time_matcher).pose;
+    }
+    // Coarse then fine refinement; as in Cartographer the translation is regularised toward the
+    // odometry prediction (what keeps a featureless corridor sane), the rotation toward the
+    // correlative result.
+    const Pose2 target{predicted_in_submap.x, predicted_in_submap.y, estimate.theta};
+    estimate = CeresMatch(matching->coarse, points, target, estimate, config_.ceres_matcher);
+    estimate = CeresMatch(matching->fine, points, target, estimate, config_.ceres_matcher);
+    result.matched = true;
+    result.score = ScoreMatch(matching->coarse, points, estimate);
+    if (result.score < config_.ceres_matcher.local_min_score) {
+      result.match_rejected = true;
+    } else {
+      pose = matching->local_pose * estimate;
+    }
+  }
+  last_local_ = pose;
+  last_odom_ = odom_pose;
+  result.local_pose = pose;
+  if (!MotionFilterPasses(stamp_s, pose)) return result;
+  last_inserted_pose_ = pose;
+  last_inserted_stamp_s_ = stamp_s;
+  RangeData filtered{data.origin, VoxelFilter(data.returns, config_.preprocess.voxel_filter_size_m), data.misses};
+  result.insertion = submaps_.Insert(TransformRangeData(filtered, pose));
+  result.inserted = true;
+  result.matching_points = std::move(points);
+  return result;
+}
+
+}  // namespace mwf::slam::graph

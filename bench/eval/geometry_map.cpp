@@ -1,0 +1,94 @@
+// Exact ground-truth map: world geometry rasterised to the cells a 2-D laser can hit.
+#include "bench/eval/geometry_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mwf::eval {
+namespace {
+
+// Marks every cell a densely sampled segment passes through (step ≤ resolution / 8).
+void MarkSegment(OccupancyGrid& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double len = (b - a).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / (g.resolution_m / 8.0))));
+  for (int i = 0; i <= n; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
+    if (const auto c = g.WorldToCell(p)) g.at(c->x(), c->y()) = 1.0f;
+  }
+}
+
+void MarkOutline(OccupancyGrid& g, const std::vector<Eigen::Vector2d>& pts, bool closed) {
+  if (pts.size() == 1) {
+    MarkSegment(g, pts[0], pts[0]);
+    return;
+  }
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) MarkSegment(g, pts[i], pts[i + 1]);
+  if (closed && pts.size() > 2) MarkSegment(g, pts.back(), pts.front());
+}
+
+// Even-odd point-in-polygon test.
+bool Inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resolution_m, double margin_m) {
+  if (!(resolution_m > 0.0)) throw std::invalid_argument("RasterizeGeometry: resolution_m must be > 0");
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  auto add = [&](const Eigen::Vector2d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const auto& w : geometry.walls)
+    for (const auto& p : w.points) add(p);
+  for (const auto& s : geometry.solids)
+    for (const auto& p : s.points) add(p);
+  for (const auto& p : geometry.posts) {
+    add(p.center - Eigen::Vector2d::Constant(p.radius_m));
+    add(p.center + Eigen::Vector2d::Constant(p.radius_m));
+  }
+  if (lo.x() > hi.x()) throw std::invalid_argument("RasterizeGeometry: geometry '" + geometry.name + "' is empty");
+  const double ox = std::floor((lo.x() - margin_m) / resolution_m) * resolution_m;
+  const double oy = std::floor((lo.y() - margin_m) / resolution_m) * resolution_m;
+  const int w = static_cast<int>(std::ceil((hi.x() + margin_m - ox) / resolution_m)) + 1;
+  const int h = static_cast<int>(std::ceil((hi.y() + margin_m - oy) / resolution_m)) + 1;
+  if (static_cast<double>(w) * h > 4e8) throw std::invalid_argument("RasterizeGeometry: grid would exceed 4e8 cells");
+  OccupancyGrid g(resolution_m, Pose2{ox, oy, 0.0}, w, h);
+  std::fill(g.cells.begin(), g.cells.end(), 0.0f);
+  // Inside of solids: never seen by the laser.
+  for (const auto& s : geometry.solids) {
+    if (s.points.size() < 3) continue;
+    Eigen::Vector2d slo = s.points[0], shi = s.points[0];
+    for (const auto& p : s.points) {
+      slo = slo.cwiseMin(p);
+      shi = shi.cwiseMax(p);
+    }
+    const auto c0 = g.WorldToCell(slo), c1 = g.WorldToCell(shi);
+    for (int iy = c0->y(); iy <= c1->y(); ++iy)
+      for (int ix = c0->x(); ix <= c1->x(); ++ix)
+        if (Inside(s.points, g.CellCenter(ix, iy))) g.at(ix, iy) = OccupancyGrid::kUnknown;
+  }
+  for (const auto& wall : geometry.walls) MarkOutline(g, wall.points, wall.closed);
+  for (const auto& s : geometry.solids) MarkOutline(g, s.points, true);
+  for (const auto& p : geometry.posts) {
+    const int n = std::max(16, static_cast<int>(std::ceil(2.0 * M_PI * p.radius_m / (resolution_m / 8.0))));
+    std::vector<Eigen::Vector2d> circle;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * M_PI * i / n;
+      circle.push_back(p.center + p.radius_m * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    MarkOutline(g, circle, true);
+  }
+  return g;
+}
+
+}  // namespace mwf::eval

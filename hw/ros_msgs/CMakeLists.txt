@@ -4,3 +4,4 @@ mwf_library(mwf_ros_msgs SOURCES ros_serialization.cpp ros_md5.cpp msg_definitio
                                  conversions.cpp bag_io.cpp
                          LIBS mwf_rosbag mwf_types)
 mwf_test(mwf_hw_ros_msgs_test LABEL unit SOURCES messages_test.cpp LIBS mwf_ros_msgs)
+mwf_test(mwf_hw_ros_msgs_data_test LABEL data SOURCES real_bags_test.cpp LIBS mwf_ros_msgs)

@@ -138,10 +138,10 @@ TEST(BagRoundTrip, DeterministicBytesAndHeaderLayout) {
   EXPECT_EQ(a, b);
   ASSERT_GT(a.size(), 13u + 4096u);
   EXPECT_EQ(std::string(a.begin(), a.begin() + 13), "#ROSBAG V2.0\n");
-  // The bag header record fills exactly 4096 bytes (rosbag's layout), so the first chunk starts there.
+  // Header and data of the bag header record fill exactly 4096 bytes (rosbag's layout).
   const std::uint32_t hlen = internal::Load<std::uint32_t>(&a[13]);
   const std::uint32_t dlen = internal::Load<std::uint32_t>(&a[13 + 4 + hlen]);
-  EXPECT_EQ(4 + hlen + 4 + dlen, 4096u);
+  EXPECT_EQ(hlen + dlen, 4096u);
 }
 
 TEST(BagRoundTrip, EmptyBag) {

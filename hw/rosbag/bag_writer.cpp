@@ -37,7 +37,7 @@ std::vector<std::uint8_t> BagHeaderRecord(std::uint64_t index_pos, std::uint32_t
   const Fields h{{"op", Pack(internal::kOpBagHeader)}, {"index_pos", Pack(index_pos)},
                  {"conn_count", Pack(conn_count)}, {"chunk_count", Pack(chunk_count)}};
   const std::size_t header_size = internal::EncodeFields(h).size();
-  const std::vector<std::uint8_t> padding(internal::kBagHeaderRecordSize - 8 - header_size, ' ');
+  const std::vector<std::uint8_t> padding(internal::kBagHeaderRecordSize - header_size, ' ');
   std::vector<std::uint8_t> out;
   AppendRecord(out, h, padding);
   return out;

@@ -19,7 +19,7 @@ static_assert(std::endian::native == std::endian::little, "bag codec assumes a l
 
 inline constexpr char kMagic[] = "#ROSBAG V2.0\n";
 inline constexpr std::size_t kMagicSize = 13;
-inline constexpr std::size_t kBagHeaderRecordSize = 4096;  // rosbag pads the bag header record to this
+inline constexpr std::size_t kBagHeaderRecordSize = 4096;  // rosbag pads header + data of the bag header to this
 
 enum Op : std::uint8_t {
   kOpMessageData = 0x02,

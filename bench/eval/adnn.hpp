@@ -21,7 +21,7 @@ struct AdnnConfig {
   double occupied_thresh = 0.65;  // a cell with p >= this is an occupied point
   bool register_maps = true;      // false: compare in the maps' own frames (no PCA, no ICP)
   bool try_identity = true;       // also start ICP from the identity (maps already near each other)
-  int icp_max_iterations = 60;
+  int icp_max_iterations = 100;
   double icp_max_correspondence_m = 1.0;  // pairs farther apart are ignored by ICP
   double icp_tolerance_m = 1e-6;          // stop when the transform moves less than this
 };

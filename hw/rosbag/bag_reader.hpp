@@ -1,5 +1,5 @@
-// Reader of ROS bag format 2.0 files (uncompressed and bz2 chunks; lz4 chunks are reported as
-// unsupported). Our own implementation of http://wiki.ros.org/Bags/Format/2.0; no ROS needed.
+// Reader of ROS bag format 2.0 files (uncompressed, bz2 and — when built with liblz4 — lz4 chunks;
+// otherwise lz4 chunks are reported as unsupported). Our own implementation of http://wiki.ros.org/Bags/Format/2.0; no ROS needed.
 #pragma once
 
 #include <cstdint>

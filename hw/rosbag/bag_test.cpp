@@ -10,6 +10,9 @@
 #include "hw/rosbag/bag_reader.hpp"
 #include "hw/rosbag/bag_writer.hpp"
 #include "hw/rosbag/record_io.hpp"
+#ifdef MWF_HAVE_LZ4
+#include <lz4frame.h>
+#endif
 
 namespace mwf::rosbag {
 namespace {
@@ -277,23 +280,85 @@ TEST(BagErrors, ForeignFilesAndMissingFile) {
   EXPECT_THROW(BagReader((TempDir() / "missing.bag").string()), BagError);
 }
 
-// A chunk declared lz4 gives the "not supported" message (the chunk is hand-made).
-TEST(BagErrors, Lz4ChunkIsReportedAsUnsupported) {
+// A hand-made bag with one chunk of the given compression holding one connection and one message.
+std::vector<std::uint8_t> HandMadeBag(const std::string& compression, const std::vector<std::uint8_t>& stored,
+                                      std::uint32_t size) {
+  using internal::Pack;
   std::vector<std::uint8_t> b(internal::kMagic, internal::kMagic + internal::kMagicSize);
-  internal::AppendRecord(b, {{"op", internal::Pack(internal::kOpBagHeader)}, {"index_pos", internal::Pack(std::uint64_t{0})},
-                             {"conn_count", internal::Pack(std::uint32_t{0})}, {"chunk_count", internal::Pack(std::uint32_t{0})}},
+  internal::AppendRecord(b, {{"op", Pack(internal::kOpBagHeader)}, {"index_pos", Pack(std::uint64_t{0})},
+                             {"conn_count", Pack(std::uint32_t{0})}, {"chunk_count", Pack(std::uint32_t{0})}},
                          std::vector<std::uint8_t>(10, ' '));
-  internal::AppendRecord(b, {{"op", internal::Pack(internal::kOpChunk)}, {"compression", "lz4"},
-                             {"size", internal::Pack(std::uint32_t{100})}},
-                         std::vector<std::uint8_t>(20, 0));
+  internal::AppendRecord(b, {{"op", Pack(internal::kOpChunk)}, {"compression", compression}, {"size", Pack(size)}},
+                         stored);
+  return b;
+}
+
+std::vector<std::uint8_t> ChunkContent() {
+  using internal::Pack;
+  std::vector<std::uint8_t> chunk;
+  const std::vector<std::uint8_t> conn = internal::EncodeFields(
+      {{"topic", "/t"}, {"type", kTypeA.name}, {"md5sum", kTypeA.md5sum}, {"message_definition", kTypeA.definition}});
+  internal::AppendRecord(chunk, {{"op", Pack(internal::kOpConnection)}, {"conn", Pack(std::uint32_t{0})}, {"topic", "/t"}},
+                         conn);
+  internal::AppendRecord(chunk, {{"op", Pack(internal::kOpMessageData)}, {"conn", Pack(std::uint32_t{0})},
+                                 {"time", internal::PackTime(Time{3, 4})}},
+                         std::vector<std::uint8_t>(1000, 7));
+  return chunk;
+}
+
+#ifdef MWF_HAVE_LZ4
+TEST(BagLz4, Lz4FrameChunkReads) {
+  const std::vector<std::uint8_t> chunk = ChunkContent();
+  std::vector<std::uint8_t> packed(LZ4F_compressFrameBound(chunk.size(), nullptr));
+  const std::size_t n = LZ4F_compressFrame(packed.data(), packed.size(), chunk.data(), chunk.size(), nullptr);
+  ASSERT_FALSE(LZ4F_isError(n));
+  packed.resize(n);
   const fs::path p = TempDir() / "lz4.bag";
-  WriteFile(p, b);
+  WriteFile(p, HandMadeBag("lz4", packed, static_cast<std::uint32_t>(chunk.size())));
+  BagReader r(p.string());
+  const auto all = r.ReadAll();
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(all[0].data, std::vector<std::uint8_t>(1000, 7));
+  EXPECT_EQ(all[0].time, (Time{3, 4}));
+  // Corrupt frame and wrong size: clean errors.
+  packed[packed.size() / 2] ^= 0xff;
+  WriteFile(p, HandMadeBag("lz4", packed, static_cast<std::uint32_t>(chunk.size())));
+  EXPECT_THROW(BagReader(p.string()).ReadAll(), BagError);
+  packed.resize(packed.size() / 2);
+  WriteFile(p, HandMadeBag("lz4", packed, static_cast<std::uint32_t>(chunk.size())));
+  EXPECT_THROW(BagReader(p.string()).ReadAll(), BagError);
+}
+#else
+TEST(BagLz4, Lz4ChunkIsReportedAsUnsupported) {
+  const fs::path p = TempDir() / "lz4.bag";
+  WriteFile(p, HandMadeBag("lz4", std::vector<std::uint8_t>(20, 0), 100));
   try {
     BagReader r(p.string());
     FAIL();
   } catch (const BagError& e) {
     EXPECT_NE(std::string(e.what()).find("lz4 chunks not supported"), std::string::npos) << e.what();
   }
+}
+#endif
+
+TEST(BagErrors, UnknownCompressionAndBadBz2) {
+  const std::vector<std::uint8_t> chunk = ChunkContent();
+  const fs::path p = TempDir() / "hand.bag";
+  WriteFile(p, HandMadeBag("none", chunk, static_cast<std::uint32_t>(chunk.size())));
+  EXPECT_EQ(BagReader(p.string()).ReadAll().size(), 1u);
+  WriteFile(p, HandMadeBag("none", chunk, static_cast<std::uint32_t>(chunk.size() + 1)));
+  EXPECT_THROW(BagReader(p.string()), BagError);
+  WriteFile(p, HandMadeBag("zip", chunk, static_cast<std::uint32_t>(chunk.size())));
+  try {
+    BagReader r(p.string());
+    FAIL();
+  } catch (const BagError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown chunk compression 'zip'"), std::string::npos) << e.what();
+  }
+  WriteFile(p, HandMadeBag("bz2", chunk, static_cast<std::uint32_t>(chunk.size())));
+  EXPECT_THROW(BagReader(p.string()), BagError);
+  WriteFile(p, HandMadeBag("bz2", chunk, 0xfffffff0u));
+  EXPECT_THROW(BagReader(p.string()), BagError);  // size beyond the chunk limit: no huge allocation
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <bzlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <limits>
@@ -138,7 +139,10 @@ void BagWriter::FlushChunk() {
   } else {
     AppendRecord(rec, {{"op", Pack(internal::kOpChunk)}, {"compression", "none"}, {"size", Pack(size)}}, chunk_);
   }
-  for (const auto& [id, entries] : chunk_index_) {
+  for (auto& [id, entries] : chunk_index_) {
+    // Index entries sorted by time (as rosbag writes them; readers merge per-connection indexes).
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const IndexEntry& a, const IndexEntry& b) { return a.time < b.time; });
     std::vector<std::uint8_t> data;
     for (const IndexEntry& e : entries) {
       Append(data, e.time.sec);

@@ -19,7 +19,9 @@ struct BagWriterOptions {
   bool bz2 = false;                                  // bz2-compress chunks (default: uncompressed)
 };
 
-// Writes one bag file. Messages may come in any time order (each chunk records its time range).
+// Writes one bag file. Messages may come in any time order: each chunk records its time range and
+// its index entries sorted by time, but readers that merge per-connection indexes (python rosbag)
+// replay in time order only if times do not go back across chunks, so write in time order.
 // Close() (or the destructor) finishes the file; until then it is not a valid bag.
 class BagWriter {
  public:

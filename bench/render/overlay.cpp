@@ -1,14 +1,33 @@
 // Ground truth (red) vs estimate (blue) overlay, as the paper's Figures 4–5.
 #include "bench/render/overlay.hpp"
 
+#include <algorithm>
+
 namespace mwf::render {
 namespace {
 
-Bounds TransformedGridBounds(const OccupancyGrid& g, const Pose2& to_world) {
-  const Bounds b = GridBounds(g);
+// Box around the drawn (occupied) cells of a grid placed by to_world; the whole grid when none is.
+Bounds OccupiedBounds(const OccupancyGrid& g, const Pose2& to_world, double occupied_thresh) {
   Bounds out;
-  for (const auto& c : {b.min, b.max, Eigen::Vector2d(b.min.x(), b.max.y()), Eigen::Vector2d(b.max.x(), b.min.y())})
-    out.Add(to_world.Transform(c));
+  const float thresh = static_cast<float>(occupied_thresh);
+  const Pose2 cell_frame = to_world * g.origin;
+  const double r = g.resolution_m;
+  auto add_box = [&](double x0, double y0, double x1, double y1) {
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y0), Eigen::Vector2d(x0, y1),
+                                      Eigen::Vector2d(x1, y1)})
+      out.Add(cell_frame.Transform(c));
+  };
+  int lo_x = g.width, lo_y = g.height, hi_x = -1, hi_y = -1;
+  for (int iy = 0; iy < g.height; ++iy)
+    for (int ix = 0; ix < g.width; ++ix)
+      if (g.at(ix, iy) >= thresh) {
+        lo_x = std::min(lo_x, ix);
+        hi_x = std::max(hi_x, ix);
+        lo_y = std::min(lo_y, iy);
+        hi_y = std::max(hi_y, iy);
+      }
+  if (hi_x < 0) add_box(0.0, 0.0, g.width * r, g.height * r);
+  else add_box(lo_x * r, lo_y * r, (hi_x + 1) * r, (hi_y + 1) * r);
   return out;
 }
 
@@ -16,9 +35,10 @@ Bounds TransformedGridBounds(const OccupancyGrid& g, const Pose2& to_world) {
 
 Image RenderOverlay(const OccupancyGrid& gt, const OccupancyGrid& est, const std::vector<Pose2>& path,
                     const OverlayOptions& o) {
-  Bounds view = TransformedGridBounds(gt, Pose2{});
-  view.Add(TransformedGridBounds(est, o.est_to_gt));
+  Bounds view = OccupiedBounds(gt, Pose2{}, o.occupied_thresh);
+  view.Add(OccupiedBounds(est, o.est_to_gt, o.occupied_thresh));
   for (const auto& p : path) view.Add(o.est_to_gt.Transform(p.Translation()));
+  view = view.Padded(o.padding_m);
   Canvas canvas = Canvas::ForBounds(view, o.pixels_per_m, o.max_side_px, o.margin_px, colors::kWhite);
   GridStyle gt_style = GridStyle::OccupiedOnly(o.gt_color);
   gt_style.occupied_thresh = o.occupied_thresh;

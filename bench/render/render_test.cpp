@@ -124,6 +124,7 @@ TEST(Overlay, GroundTruthRedEstimateBlue) {
   o.pixels_per_m = 100.0;
   o.margin_px = 0;
   o.scale_bar = false;
+  o.padding_m = 0.0;
   const Image img = RenderOverlay(gt, est, {}, o);
   ASSERT_EQ(img.width, 200);
   ASSERT_EQ(img.height, 200);
@@ -157,6 +158,24 @@ TEST(Scene, GeometryDrawsWallsSolidsPosts) {
   EXPECT_EQ(PixelAt(c, img, 7, 7), colors::kBlack);
   EXPECT_EQ(PixelAt(c, img, 5, 0.0), colors::kBlack);
   EXPECT_EQ(PixelAt(c, img, 5, 5), colors::kWhite);
+}
+
+TEST(Scene, ScanPointsTakeTheirBeamColours) {
+  LaserScan scan;
+  scan.angle_min = 0.0;
+  scan.angle_increment = M_PI / 2;
+  scan.angle_max = M_PI;
+  scan.range_min = 0.1;
+  scan.range_max = 10.0;
+  scan.ranges = {2.0f, 3.0f, 50.0f};  // +x, +y, no return
+  Canvas c(100, 100);
+  c.SetView(Box(0, 0, 10, 10), 0);
+  DrawScan(c, scan, Pose2{5, 5, 0}, {colors::kRed, colors::kGreen, colors::kBlue}, 3.0);
+  const Image img = c.Read();
+  EXPECT_EQ(PixelAt(c, img, 7.0, 5.0), colors::kRed);
+  EXPECT_EQ(PixelAt(c, img, 5.0, 8.0), colors::kGreen);
+  EXPECT_EQ(PixelAt(c, img, 0.0, 5.0), colors::kWhite);
+  EXPECT_THROW(DrawScan(c, scan, Pose2{}, std::vector<Rgba>{colors::kRed}), RenderError);
 }
 
 TEST(Canvas, SameInputGivesSamePngBytes) {

@@ -2,6 +2,7 @@
 #include "bench/render/scene.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace mwf::render {
 
@@ -26,6 +27,25 @@ void DrawGeometry(Canvas& canvas, const world::Geometry& g, const GeometryStyle&
   for (const auto& w : g.walls) canvas.DrawPolyline(w.points, style.wall, style.wall_width_px, w.closed);
   const double min_r = style.post_min_radius_px / canvas.PixelsPerMetre();
   for (const auto& p : g.posts) canvas.FillCircle(p.center, std::max(p.radius_m, min_r), style.post);
+}
+
+void DrawScan(Canvas& canvas, const LaserScan& scan, const Pose2& laser_in_world, const std::vector<Rgba>& beam_colors,
+              double size_px) {
+  if (beam_colors.size() != scan.size())
+    throw RenderError("DrawScan: " + std::to_string(scan.size()) + " beams but " + std::to_string(beam_colors.size()) +
+                      " colours");
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<Rgba> colors;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!scan.IsValid(i)) continue;
+    pts.push_back(laser_in_world.Transform(scan.Point(i)));
+    colors.push_back(beam_colors[i]);
+  }
+  canvas.DrawPoints(pts, colors, size_px);
+}
+
+void DrawScan(Canvas& canvas, const LaserScan& scan, const Pose2& laser_in_world, Rgba color, double size_px) {
+  DrawScan(canvas, scan, laser_in_world, std::vector<Rgba>(scan.size(), color), size_px);
 }
 
 }  // namespace mwf::render

@@ -1,0 +1,204 @@
+#include "core/slam/grid/tiled_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace mwf::slam::grid {
+
+void TileBudget::Acquire() {
+  if (max_bytes_ > 0 && (live_tiles_ + 1) * kTileBytes > max_bytes_) {
+    std::ostringstream e;
+    e << "occupancy grid memory bound exceeded: " << live_tiles_ << " live tiles of " << kTileSize << "x" << kTileSize
+      << " cells (" << live_tiles_ * kTileBytes / 1048576.0 << " MB) and one more would pass the bound of "
+      << max_bytes_ / 1048576.0 << " MB (max_memory_mb); raise it, use a coarser resolution or fewer particles";
+    throw MapMemoryError(e.str());
+  }
+  ++live_tiles_;
+  peak_tiles_ = std::max(peak_tiles_, live_tiles_);
+}
+
+void CheckGridConfig(const GridConfig& c) {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("grid config: ") + what);
+  };
+  need(std::isfinite(c.resolution_m) && c.resolution_m >= 1e-3 && c.resolution_m <= 10.0,
+       "resolution_m must be in [0.001, 10] m");
+  need(std::isfinite(c.hit_logodds) && c.hit_logodds > 0.0f, "hit_logodds must be > 0");
+  need(std::isfinite(c.miss_logodds) && c.miss_logodds < 0.0f, "miss_logodds must be < 0");
+  need(std::isfinite(c.clamp_logodds) && c.clamp_logodds > 0.0f, "clamp_logodds must be > 0");
+  need(std::isfinite(c.max_memory_mb) && c.max_memory_mb >= 0.0, "max_memory_mb must be >= 0 (0 = no bound)");
+  need(std::isfinite(c.max_extent_m) && c.max_extent_m > 0.0, "max_extent_m must be > 0");
+}
+
+LogOddsGrid::LogOddsGrid(const GridConfig& config)
+    : config_(config),
+      inv_res_(1.0 / config.resolution_m),
+      budget_(std::make_shared<TileBudget>(static_cast<std::size_t>(config.max_memory_mb * 1048576.0))) {
+  CheckGridConfig(config_);
+}
+
+std::shared_ptr<Tile> LogOddsGrid::NewTile(const Tile* copy_from) {
+  budget_->Acquire();
+  std::shared_ptr<TileBudget> budget = budget_;
+  try {
+    Tile* t = copy_from ? new Tile(*copy_from) : new Tile();
+    return std::shared_ptr<Tile>(t, [budget](Tile* p) {
+      delete p;
+      budget->Release();
+    });
+  } catch (...) {
+    budget_->Release();
+    throw;
+  }
+}
+
+Tile& LogOddsGrid::Writable(std::shared_ptr<Tile>& slot) {
+  if (!slot) {
+    slot = NewTile(nullptr);
+  } else if (slot.use_count() > 1) {
+    slot = NewTile(slot.get());  // copy-on-write: the other grids keep the old tile
+  }
+  return *slot;
+}
+
+void LogOddsGrid::Reserve(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi) {
+  const int tx_lo = std::min(lo.x(), hi.x()) >> kTileBits, tx_hi = std::max(lo.x(), hi.x()) >> kTileBits;
+  const int ty_lo = std::min(lo.y(), hi.y()) >> kTileBits, ty_hi = std::max(lo.y(), hi.y()) >> kTileBits;
+  if (tiles_w_ > 0 && tx_lo >= tile_x0_ && ty_lo >= tile_y0_ && tx_hi < tile_x0_ + tiles_w_ &&
+      ty_hi < tile_y0_ + tiles_h_)
+    return;
+  int nx0 = tiles_w_ > 0 ? std::min(tile_x0_, tx_lo) : tx_lo;
+  int ny0 = tiles_w_ > 0 ? std::min(tile_y0_, ty_lo) : ty_lo;
+  int nx1 = tiles_w_ > 0 ? std::max(tile_x0_ + tiles_w_ - 1, tx_hi) : tx_hi;
+  int ny1 = tiles_w_ > 0 ? std::max(tile_y0_ + tiles_h_ - 1, ty_hi) : ty_hi;
+  const double tile_m = kTileSize * config_.resolution_m;
+  const double extent_m = std::max(nx1 - nx0 + 1, ny1 - ny0 + 1) * tile_m;
+  if (extent_m > config_.max_extent_m) {
+    std::ostringstream e;
+    e << "occupancy grid would grow to " << extent_m << " m across (cells " << lo.transpose() << " .. "
+      << hi.transpose() << "), beyond max_extent_m = " << config_.max_extent_m
+      << " m; a pose or range is implausible, or raise the bound";
+    throw MapMemoryError(e.str());
+  }
+  // Grow with a margin of a quarter of the size on the growing sides so growth is amortised.
+  const int mx = std::max(2, (nx1 - nx0 + 1) / 4), my = std::max(2, (ny1 - ny0 + 1) / 4);
+  if (tiles_w_ > 0) {
+    if (nx0 < tile_x0_) nx0 -= mx;
+    if (ny0 < tile_y0_) ny0 -= my;
+    if (nx1 >= tile_x0_ + tiles_w_) nx1 += mx;
+    if (ny1 >= tile_y0_ + tiles_h_) ny1 += my;
+  }
+  const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
+  std::vector<std::shared_ptr<Tile>> grown(static_cast<std::size_t>(nw) * nh);
+  for (int ty = 0; ty < tiles_h_; ++ty)
+    for (int tx = 0; tx < tiles_w_; ++tx)
+      grown[static_cast<std::size_t>(ty + tile_y0_ - ny0) * nw + (tx + tile_x0_ - nx0)] =
+          std::move(tiles_[static_cast<std::size_t>(ty) * tiles_w_ + tx]);
+  tiles_ = std::move(grown);
+  tile_x0_ = nx0;
+  tile_y0_ = ny0;
+  tiles_w_ = nw;
+  tiles_h_ = nh;
+}
+
+std::shared_ptr<Tile>& LogOddsGrid::SlotFor(int tx, int ty) {
+  return tiles_[static_cast<std::size_t>(ty - tile_y0_) * tiles_w_ + (tx - tile_x0_)];
+}
+
+void LogOddsGrid::Add(int ix, int iy, float delta) {
+  Reserve({ix, iy}, {ix, iy});
+  Tile& t = Writable(SlotFor(ix >> kTileBits, iy >> kTileBits));
+  float& v = t.logodds[static_cast<unsigned>(iy & (kTileSize - 1)) * kTileSize + static_cast<unsigned>(ix & (kTileSize - 1))];
+  v = std::clamp(v + delta, -config_.clamp_logodds, config_.clamp_logodds);
+}
+
+void LogOddsGrid::InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit) {
+  Reserve(from, to);
+  const float miss = config_.miss_logodds, hit = config_.hit_logodds, clamp = config_.clamp_logodds;
+  // One-tile cache: within this call no copy of the grid can be made, so a tile made writable
+  // stays exclusively ours until the ray leaves it.
+  int cached_tx = 0, cached_ty = 0;
+  Tile* cached = nullptr;
+  auto update = [&](int ix, int iy, float delta) {
+    const int tx = ix >> kTileBits, ty = iy >> kTileBits;
+    if (cached == nullptr || tx != cached_tx || ty != cached_ty) {
+      cached = &Writable(SlotFor(tx, ty));
+      cached_tx = tx;
+      cached_ty = ty;
+    }
+    float& v = cached->logodds[static_cast<unsigned>(iy & (kTileSize - 1)) * kTileSize +
+                               static_cast<unsigned>(ix & (kTileSize - 1))];
+    v = std::clamp(v + delta, -clamp, clamp);
+  };
+  // Bresenham's line algorithm over all octants.
+  int x = from.x(), y = from.y();
+  const int dx = std::abs(to.x() - x), dy = -std::abs(to.y() - y);
+  const int sx = x < to.x() ? 1 : -1, sy = y < to.y() ? 1 : -1;
+  int err = dx + dy;
+  while (x != to.x() || y != to.y()) {
+    update(x, y, miss);
+    const int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y += sy;
+    }
+  }
+  update(to.x(), to.y(), end_is_hit ? hit : miss);
+}
+
+std::size_t LogOddsGrid::TileCount() const {
+  return static_cast<std::size_t>(std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+}
+
+std::size_t LogOddsGrid::SharedTileCount(const LogOddsGrid& other) const {
+  std::size_t n = 0;
+  for (int ty = 0; ty < tiles_h_; ++ty)
+    for (int tx = 0; tx < tiles_w_; ++tx) {
+      const Tile* a = tiles_[static_cast<std::size_t>(ty) * tiles_w_ + tx].get();
+      const int ox = tx + tile_x0_ - other.tile_x0_, oy = ty + tile_y0_ - other.tile_y0_;
+      if (a == nullptr || ox < 0 || oy < 0 || ox >= other.tiles_w_ || oy >= other.tiles_h_) continue;
+      if (other.tiles_[static_cast<std::size_t>(oy) * other.tiles_w_ + ox].get() == a) ++n;
+    }
+  return n;
+}
+
+void LogOddsGrid::Bounds(Eigen::Vector2i& lo, Eigen::Vector2i& hi) const {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool any = false;
+  for (int ty = 0; ty < tiles_h_; ++ty)
+    for (int tx = 0; tx < tiles_w_; ++tx) {
+      if (!tiles_[static_cast<std::size_t>(ty) * tiles_w_ + tx]) continue;
+      if (!any) {
+        x0 = x1 = tx;
+        y0 = y1 = ty;
+        any = true;
+      }
+      x0 = std::min(x0, tx), x1 = std::max(x1, tx), y0 = std::min(y0, ty), y1 = std::max(y1, ty);
+    }
+  if (!any) {
+    lo = hi = Eigen::Vector2i::Zero();
+    return;
+  }
+  lo = {(x0 + tile_x0_) * kTileSize, (y0 + tile_y0_) * kTileSize};
+  hi = {(x1 + 1 + tile_x0_) * kTileSize, (y1 + 1 + tile_y0_) * kTileSize};
+}
+
+OccupancyGrid LogOddsGrid::ToOccupancyGrid() const {
+  Eigen::Vector2i lo, hi;
+  Bounds(lo, hi);
+  const double r = config_.resolution_m;
+  OccupancyGrid g(r, Pose2{lo.x() * r, lo.y() * r, 0.0}, hi.x() - lo.x(), hi.y() - lo.y());
+  for (int iy = 0; iy < g.height; ++iy)
+    for (int ix = 0; ix < g.width; ++ix) {
+      const float l = LogOdds(ix + lo.x(), iy + lo.y());
+      if (l != 0.0f) g.at(ix, iy) = 1.0f - 1.0f / (1.0f + std::exp(l));
+    }
+  return g;
+}
+
+}  // namespace mwf::slam::grid

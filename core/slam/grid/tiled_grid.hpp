@@ -1,0 +1,128 @@
+// Occupancy grid in log-odds, stored as 64×64-cell tiles shared copy-on-write between copies
+// (particles of a Rao-Blackwellized filter, Grisetti et al. 2007 §IV: "map sharing" — here by tiles
+// instead of GMapping's tree of patches). The grid grows as cells outside it are written; all grids
+// copied from one another charge one TileBudget so a memory bound holds for the whole filter.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "core/types/occupancy_grid.hpp"
+
+namespace mwf::slam::grid {
+
+constexpr int kTileBits = 6;
+constexpr int kTileSize = 1 << kTileBits;  // cells per tile side
+constexpr int kTileCells = kTileSize * kTileSize;
+
+// Thrown when a write would exceed the configured memory or extent bound.
+class MapMemoryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Counts the live tiles of every grid sharing it (unique storage, shared tiles counted once).
+class TileBudget {
+ public:
+  // max_bytes: bound on live tile storage; 0 means no bound.
+  explicit TileBudget(std::size_t max_bytes = 0) : max_bytes_(max_bytes) {}
+  // Records one more live tile; throws MapMemoryError (naming the bound) when it would not fit.
+  void Acquire();
+  void Release() { --live_tiles_; }
+  std::size_t live_tiles() const { return live_tiles_; }
+  std::size_t peak_tiles() const { return peak_tiles_; }
+  std::size_t live_bytes() const { return live_tiles_ * kTileBytes; }
+  std::size_t max_bytes() const { return max_bytes_; }
+  static constexpr std::size_t kTileBytes = sizeof(float) * kTileCells;
+
+ private:
+  std::size_t max_bytes_;
+  std::size_t live_tiles_ = 0;
+  std::size_t peak_tiles_ = 0;
+};
+
+// One tile's cells, row-major (index = ly * kTileSize + lx). 0 log-odds = never observed.
+struct Tile {
+  std::array<float, kTileCells> logodds{};
+};
+
+struct GridConfig {
+  double resolution_m = 0.02;     // cell side
+  float hit_logodds = 0.85f;      // added to a cell holding a beam end point
+  float miss_logodds = -0.4f;     // added to a cell a beam passed through
+  float clamp_logodds = 5.0f;     // cells stay in [-clamp, +clamp]
+  double max_memory_mb = 1024.0;  // bound on live tile storage of all grids sharing a budget; 0 = none
+  double max_extent_m = 4000.0;   // bound on the side of the grid's bounding box
+};
+
+// Validates a GridConfig; throws std::invalid_argument naming the field.
+void CheckGridConfig(const GridConfig& c);
+
+// Integer cell coordinates: cell (ix, iy) covers [ix·res, (ix+1)·res) × [iy·res, (iy+1)·res) in the
+// map frame. Any integer is a valid cell; cells outside the stored area read as unknown (0).
+class LogOddsGrid {
+ public:
+  // A new, empty grid with its own budget (bounded by config.max_memory_mb).
+  explicit LogOddsGrid(const GridConfig& config);
+  // Copies share every tile (O(number of tiles)); the first write to a shared tile clones it.
+  LogOddsGrid(const LogOddsGrid&) = default;
+  LogOddsGrid& operator=(const LogOddsGrid&) = default;
+  LogOddsGrid(LogOddsGrid&&) = default;
+  LogOddsGrid& operator=(LogOddsGrid&&) = default;
+
+  const GridConfig& config() const { return config_; }
+  double resolution() const { return config_.resolution_m; }
+  // Cell containing a map-frame point.
+  Eigen::Vector2i CellOf(const Eigen::Vector2d& p) const {
+    return {static_cast<int>(std::floor(p.x() * inv_res_)), static_cast<int>(std::floor(p.y() * inv_res_))};
+  }
+  // Centre of a cell in the map frame.
+  Eigen::Vector2d CellCenter(const Eigen::Vector2i& c) const {
+    return {(c.x() + 0.5) * config_.resolution_m, (c.y() + 0.5) * config_.resolution_m};
+  }
+  // Log-odds of a cell; 0 for never observed or outside the stored area.
+  float LogOdds(int ix, int iy) const {
+    const unsigned tx = static_cast<unsigned>((ix >> kTileBits) - tile_x0_);
+    const unsigned ty = static_cast<unsigned>((iy >> kTileBits) - tile_y0_);
+    if (tx >= static_cast<unsigned>(tiles_w_) || ty >= static_cast<unsigned>(tiles_h_)) return 0.0f;
+    const Tile* t = tiles_[ty * static_cast<unsigned>(tiles_w_) + tx].get();
+    if (t == nullptr) return 0.0f;
+    return t->logodds[static_cast<unsigned>(iy & (kTileSize - 1)) * kTileSize + static_cast<unsigned>(ix & (kTileSize - 1))];
+  }
+  // Adds `delta` to a cell (clamped), growing the grid and cloning a shared tile first.
+  void Add(int ix, int iy, float delta);
+  // Beam from cell `from` to cell `to` (Bresenham): every cell before `to` gets miss_logodds, `to`
+  // gets hit_logodds when end_is_hit, else miss_logodds too.
+  void InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit);
+  // Makes the stored area cover the box [lo, hi] of cells (throws MapMemoryError past max_extent_m).
+  void Reserve(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi);
+
+  // Number of allocated tiles this grid refers to.
+  std::size_t TileCount() const;
+  // Number of tiles this grid shares (same storage) with `other` at the same place.
+  std::size_t SharedTileCount(const LogOddsGrid& other) const;
+  const TileBudget& budget() const { return *budget_; }
+  // Bounding box of allocated tiles in cells (lo inclusive, hi exclusive); empty grid gives lo == hi.
+  void Bounds(Eigen::Vector2i& lo, Eigen::Vector2i& hi) const;
+  // Dense probability grid over the allocated tiles (unknown cells -1, else 1 - 1/(1+e^l)).
+  OccupancyGrid ToOccupancyGrid() const;
+
+ private:
+  std::shared_ptr<Tile>& SlotFor(int tx, int ty);  // grows; tile coords absolute
+  Tile& Writable(std::shared_ptr<Tile>& slot);       // allocates or clones when shared
+  std::shared_ptr<Tile> NewTile(const Tile* copy_from);
+
+  GridConfig config_;
+  double inv_res_;
+  std::shared_ptr<TileBudget> budget_;
+  int tile_x0_ = 0, tile_y0_ = 0;  // absolute tile coords of slot (0, 0)
+  int tiles_w_ = 0, tiles_h_ = 0;
+  std::vector<std::shared_ptr<Tile>> tiles_;  // tiles_h_ rows of tiles_w_
+};
+
+}  // namespace mwf::slam::grid

@@ -1,0 +1,170 @@
+#include "core/slam/grid/tiled_grid.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mwf::slam::grid {
+namespace {
+
+GridConfig Config(double res = 0.1) {
+  GridConfig c;
+  c.resolution_m = res;
+  return c;
+}
+
+TEST(LogOddsGrid, UnknownEverywhereWhenEmpty) {
+  LogOddsGrid g(Config());
+  EXPECT_EQ(g.LogOdds(0, 0), 0.0f);
+  EXPECT_EQ(g.LogOdds(-100000, 100000), 0.0f);
+  EXPECT_EQ(g.TileCount(), 0u);
+  EXPECT_EQ(g.ToOccupancyGrid().width, 0);
+}
+
+TEST(LogOddsGrid, CellOfFloorsNegativeCoordinates) {
+  LogOddsGrid g(Config(0.1));
+  EXPECT_EQ(g.CellOf({0.05, 0.15}), Eigen::Vector2i(0, 1));
+  EXPECT_EQ(g.CellOf({-0.05, -0.15}), Eigen::Vector2i(-1, -2));
+  EXPECT_NEAR(g.CellCenter({-1, 2}).x(), -0.05, 1e-12);
+  EXPECT_NEAR(g.CellCenter({-1, 2}).y(), 0.25, 1e-12);
+}
+
+TEST(LogOddsGrid, GrowsInEveryDirectionAndKeepsValues) {
+  LogOddsGrid g(Config());
+  g.Add(3, 4, 1.0f);
+  EXPECT_EQ(g.TileCount(), 1u);
+  g.Add(-500, 7, 0.5f);   // grows left across several tiles
+  g.Add(10, -900, -0.5f); // grows down
+  g.Add(700, 800, 2.0f);  // grows up-right
+  EXPECT_EQ(g.TileCount(), 4u);
+  EXPECT_FLOAT_EQ(g.LogOdds(3, 4), 1.0f);
+  EXPECT_FLOAT_EQ(g.LogOdds(-500, 7), 0.5f);
+  EXPECT_FLOAT_EQ(g.LogOdds(10, -900), -0.5f);
+  EXPECT_FLOAT_EQ(g.LogOdds(700, 800), 2.0f);
+  EXPECT_EQ(g.LogOdds(4, 4), 0.0f);
+  Eigen::Vector2i lo, hi;
+  g.Bounds(lo, hi);
+  EXPECT_LE(lo.x(), -500);
+  EXPECT_LE(lo.y(), -900);
+  EXPECT_GT(hi.x(), 700);
+  EXPECT_GT(hi.y(), 800);
+}
+
+TEST(LogOddsGrid, ClampsLogOdds) {
+  GridConfig c = Config();
+  c.clamp_logodds = 2.0f;
+  LogOddsGrid g(c);
+  for (int i = 0; i < 10; ++i) g.Add(0, 0, 1.0f);
+  EXPECT_FLOAT_EQ(g.LogOdds(0, 0), 2.0f);
+}
+
+TEST(LogOddsGrid, CopyOnWriteNeverLeaksBetweenCopies) {
+  LogOddsGrid a(Config());
+  for (int i = 0; i < 200; i += 10) a.Add(i, i, 1.0f);  // several tiles on the diagonal
+  const std::size_t tiles = a.TileCount();
+  ASSERT_GE(tiles, 3u);
+  LogOddsGrid b = a;
+  EXPECT_EQ(b.SharedTileCount(a), tiles);
+  EXPECT_EQ(a.budget().live_tiles(), tiles);  // shared tiles counted once
+  b.Add(0, 0, 1.0f);                          // write through one copy
+  EXPECT_FLOAT_EQ(b.LogOdds(0, 0), 2.0f);
+  EXPECT_FLOAT_EQ(a.LogOdds(0, 0), 1.0f);      // the other is unchanged
+  EXPECT_EQ(b.SharedTileCount(a), tiles - 1);  // only the written tile was cloned
+  EXPECT_EQ(a.budget().live_tiles(), tiles + 1);
+  a.Add(190, 190, -3.0f);
+  EXPECT_FLOAT_EQ(b.LogOdds(190, 190), 1.0f);
+  EXPECT_EQ(b.SharedTileCount(a), tiles - 2);
+  // A write into a new tile of one copy does not appear in the other.
+  b.Add(5000, 5000, 1.0f);
+  EXPECT_EQ(a.LogOdds(5000, 5000), 0.0f);
+}
+
+TEST(LogOddsGrid, ReleasingCopiesReturnsTilesToTheBudget) {
+  LogOddsGrid a(Config());
+  a.Add(0, 0, 1.0f);
+  {
+    LogOddsGrid b = a;
+    b.Add(0, 0, 1.0f);
+    EXPECT_EQ(a.budget().live_tiles(), 2u);
+  }
+  EXPECT_EQ(a.budget().live_tiles(), 1u);
+}
+
+TEST(LogOddsGrid, RayMarksFreeCellsAndHitEnd) {
+  LogOddsGrid g(Config());
+  g.InsertRay({0, 0}, {10, 3}, true);
+  EXPECT_FLOAT_EQ(g.LogOdds(0, 0), g.config().miss_logodds);
+  EXPECT_FLOAT_EQ(g.LogOdds(10, 3), g.config().hit_logodds);
+  int free_cells = 0;
+  for (int y = -1; y <= 4; ++y)
+    for (int x = -1; x <= 11; ++x)
+      if (g.LogOdds(x, y) < 0.0f) ++free_cells;
+  EXPECT_EQ(free_cells, 10);  // Bresenham: max(|dx|, |dy|) cells before the end
+  g.InsertRay({0, 0}, {-7, -7}, false);
+  EXPECT_FLOAT_EQ(g.LogOdds(-7, -7), g.config().miss_logodds);
+  EXPECT_FLOAT_EQ(g.LogOdds(-3, -3), g.config().miss_logodds);
+  EXPECT_FLOAT_EQ(g.LogOdds(0, 0), 2 * g.config().miss_logodds);
+}
+
+TEST(LogOddsGrid, RayAcrossSharedTilesClonesOnlyTouchedTiles) {
+  LogOddsGrid a(Config());
+  a.InsertRay({0, 0}, {300, 0}, true);  // 5 tiles long
+  LogOddsGrid b = a;
+  b.InsertRay({0, 5}, {100, 5}, true);  // touches 2 tiles
+  EXPECT_EQ(b.SharedTileCount(a), a.TileCount() - 2);
+  EXPECT_EQ(a.LogOdds(50, 5), 0.0f);
+  EXPECT_LT(b.LogOdds(50, 5), 0.0f);
+}
+
+TEST(LogOddsGrid, MemoryBoundGivesClearError) {
+  GridConfig c = Config();
+  c.max_memory_mb = 3.5 * TileBudget::kTileBytes / 1048576.0;  // room for 3 tiles
+  LogOddsGrid g(c);
+  g.Add(0, 0, 1.0f);
+  g.Add(64, 0, 1.0f);
+  g.Add(128, 0, 1.0f);
+  try {
+    g.Add(192, 0, 1.0f);
+    FAIL() << "expected MapMemoryError";
+  } catch (const MapMemoryError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_memory_mb"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(g.budget().live_tiles(), 3u);
+  EXPECT_FLOAT_EQ(g.LogOdds(0, 0), 1.0f);  // the grid stays usable
+}
+
+TEST(LogOddsGrid, ExtentBoundGivesClearError) {
+  GridConfig c = Config(0.1);
+  c.max_extent_m = 100.0;
+  LogOddsGrid g(c);
+  g.Add(0, 0, 1.0f);
+  EXPECT_THROW(g.Add(100000, 0, 1.0f), MapMemoryError);
+  EXPECT_THROW(g.InsertRay({0, 0}, {0, -2000}, true), MapMemoryError);
+}
+
+TEST(LogOddsGrid, BadConfigIsRejected) {
+  GridConfig c;
+  c.resolution_m = 0.0;
+  EXPECT_THROW(LogOddsGrid{c}, std::invalid_argument);
+  c = GridConfig{};
+  c.miss_logodds = 0.5f;
+  EXPECT_THROW(LogOddsGrid{c}, std::invalid_argument);
+}
+
+TEST(LogOddsGrid, ConvertsToProbabilityGrid) {
+  LogOddsGrid g(Config(0.5));
+  g.Add(-1, 2, 0.0f + 2.0f);
+  g.Add(0, 0, -1.0f);
+  const OccupancyGrid o = g.ToOccupancyGrid();
+  EXPECT_DOUBLE_EQ(o.resolution_m, 0.5);
+  EXPECT_EQ(o.width, 2 * kTileSize);
+  EXPECT_EQ(o.height, kTileSize);
+  const auto c = o.WorldToCell({-0.25, 1.25});
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(o.at(c->x(), c->y()), 1.0 - 1.0 / (1.0 + std::exp(2.0)), 1e-6);
+  const auto f = o.WorldToCell({0.1, 0.1});
+  EXPECT_NEAR(o.at(f->x(), f->y()), 1.0 - 1.0 / (1.0 + std::exp(-1.0)), 1e-6);
+  const auto u = o.WorldToCell({1.1, 0.1});
+  EXPECT_EQ(o.at(u->x(), u->y()), OccupancyGrid::kUnknown);
+}
+
+}  // namespace
+}  // namespace mwf::slam::grid

@@ -1,0 +1,120 @@
+#include "core/slam/rbpf/rbpf_config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace mwf::slam::rbpf {
+namespace {
+
+void Need(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("rbpf config: ") + what);
+}
+bool Finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+void CheckRbpfConfig(const RbpfConfig& c) {
+  Need(c.particles >= 1 && c.particles <= 10000, "particles must be in [1, 10000]");
+  grid::CheckGridConfig(c.grid);
+  const MatcherConfig& m = c.matcher;
+  Need(Finite(m.sigma) && m.sigma > 0, "matcher.sigma must be > 0");
+  Need(m.kernel_size >= 0 && m.kernel_size <= 10, "matcher.kernel_size must be in [0, 10]");
+  Need(Finite(m.lstep) && m.lstep > 0 && Finite(m.astep) && m.astep > 0, "matcher.lstep and astep must be > 0");
+  Need(m.iterations >= 0 && m.iterations <= 30, "matcher.iterations must be in [0, 30]");
+  Need(Finite(m.lsigma) && m.lsigma > 0, "matcher.lsigma must be > 0");
+  Need(Finite(m.null_likelihood) && m.null_likelihood <= 0, "matcher.null_likelihood must be <= 0");
+  Need(std::isfinite(m.occupied_logodds), "matcher.occupied_logodds must be finite");
+  const MotionNoise& n = c.motion;
+  Need(Finite(n.srr) && Finite(n.srt) && Finite(n.str) && Finite(n.stt) && n.srr >= 0 && n.srt >= 0 &&
+           n.str >= 0 && n.stt >= 0,
+       "motion.srr, srt, str, stt must be >= 0");
+  Need(Finite(c.ogain) && c.ogain > 0, "ogain must be > 0");
+  Need(c.lskip >= 0 && c.lskip <= 1000, "lskip must be in [0, 1000]");
+  Need(Finite(c.minimum_score), "minimum_score must be finite");
+  Need(Finite(c.linear_update_m) && c.linear_update_m >= 0, "linear_update_m must be >= 0");
+  Need(Finite(c.angular_update_rad) && c.angular_update_rad >= 0, "angular_update_rad must be >= 0");
+  Need(Finite(c.resample_threshold) && c.resample_threshold >= 0 && c.resample_threshold <= 1,
+       "resample_threshold must be in [0, 1]");
+  Need(Finite(c.max_range_m) && c.max_range_m > 0, "max_range_m must be > 0");
+  Need(Finite(c.max_urange_m) && c.max_urange_m > 0, "max_urange_m must be > 0");
+  Need(Finite(c.laser_pose_on_base.x) && Finite(c.laser_pose_on_base.y) && Finite(c.laser_pose_on_base.theta),
+       "laser_pose_on_base must be finite");
+  Need(Finite(c.odom_jump_m) && c.odom_jump_m > 0 && Finite(c.odom_jump_rad) && c.odom_jump_rad > 0,
+       "odom_jump_m and odom_jump_rad must be > 0");
+  Need(Finite(c.jump_sigma_xy_m) && c.jump_sigma_xy_m >= 0 && Finite(c.jump_sigma_theta_rad) &&
+           c.jump_sigma_theta_rad >= 0 && Finite(c.missing_sigma_xy_m) && c.missing_sigma_xy_m >= 0 &&
+           Finite(c.missing_sigma_theta_rad) && c.missing_sigma_theta_rad >= 0,
+       "jump_sigma_* and missing_sigma_* must be >= 0");
+}
+
+RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
+  RbpfConfig c = defaults;
+  auto positive = [&r](const std::string& key, double& v) {
+    if (r.Optional(key, v)) r.Expect(v > 0, key, "a number > 0");
+  };
+  auto non_negative = [&r](config::MapReader& rr, const std::string& key, double& v) {
+    if (rr.Optional(key, v)) rr.Expect(v >= 0, key, "a number >= 0");
+  };
+  if (r.Optional("particles", c.particles)) r.Expect(c.particles >= 1 && c.particles <= 10000, "particles", "a whole number in [1, 10000]");
+  {
+    config::MapReader g = r.Child("grid");
+    if (g.Optional("resolution_m", c.grid.resolution_m))
+      g.Expect(c.grid.resolution_m >= 1e-3 && c.grid.resolution_m <= 10, "resolution_m", "a number in [0.001, 10]");
+    if (g.Optional("hit_logodds", c.grid.hit_logodds)) g.Expect(c.grid.hit_logodds > 0, "hit_logodds", "a number > 0");
+    if (g.Optional("miss_logodds", c.grid.miss_logodds)) g.Expect(c.grid.miss_logodds < 0, "miss_logodds", "a number < 0");
+    if (g.Optional("clamp_logodds", c.grid.clamp_logodds)) g.Expect(c.grid.clamp_logodds > 0, "clamp_logodds", "a number > 0");
+    non_negative(g, "max_memory_mb", c.grid.max_memory_mb);
+    if (g.Optional("max_extent_m", c.grid.max_extent_m)) g.Expect(c.grid.max_extent_m > 0, "max_extent_m", "a number > 0");
+    g.Finish();
+  }
+  {
+    config::MapReader m = r.Child("matcher");
+    if (m.Optional("sigma", c.matcher.sigma)) m.Expect(c.matcher.sigma > 0, "sigma", "a number > 0");
+    if (m.Optional("kernel_size", c.matcher.kernel_size))
+      m.Expect(c.matcher.kernel_size >= 0 && c.matcher.kernel_size <= 10, "kernel_size", "a whole number in [0, 10]");
+    if (m.Optional("lstep", c.matcher.lstep)) m.Expect(c.matcher.lstep > 0, "lstep", "a number > 0");
+    if (m.Optional("astep", c.matcher.astep)) m.Expect(c.matcher.astep > 0, "astep", "a number > 0");
+    if (m.Optional("iterations", c.matcher.iterations))
+      m.Expect(c.matcher.iterations >= 0 && c.matcher.iterations <= 30, "iterations", "a whole number in [0, 30]");
+    if (m.Optional("lsigma", c.matcher.lsigma)) m.Expect(c.matcher.lsigma > 0, "lsigma", "a number > 0");
+    if (m.Optional("null_likelihood", c.matcher.null_likelihood))
+      m.Expect(c.matcher.null_likelihood <= 0, "null_likelihood", "a number <= 0");
+    m.Optional("occupied_logodds", c.matcher.occupied_logodds);
+    m.Finish();
+  }
+  {
+    config::MapReader n = r.Child("motion");
+    non_negative(n, "srr", c.motion.srr);
+    non_negative(n, "srt", c.motion.srt);
+    non_negative(n, "str", c.motion.str);
+    non_negative(n, "stt", c.motion.stt);
+    n.Finish();
+  }
+  positive("ogain", c.ogain);
+  if (r.Optional("lskip", c.lskip)) r.Expect(c.lskip >= 0 && c.lskip <= 1000, "lskip", "a whole number in [0, 1000]");
+  r.Optional("minimum_score", c.minimum_score);
+  non_negative(r, "linear_update_m", c.linear_update_m);
+  non_negative(r, "angular_update_rad", c.angular_update_rad);
+  if (r.Optional("resample_threshold", c.resample_threshold))
+    r.Expect(c.resample_threshold >= 0 && c.resample_threshold <= 1, "resample_threshold", "a number in [0, 1]");
+  positive("max_range_m", c.max_range_m);
+  positive("max_urange_m", c.max_urange_m);
+  std::vector<double> mount;
+  if (r.Optional("laser_pose_on_base", mount)) {
+    r.Expect(mount.size() == 3, "laser_pose_on_base", "a list [x, y, theta] of 3 numbers");
+    c.laser_pose_on_base = Pose2{mount[0], mount[1], mount[2]};
+  }
+  positive("odom_jump_m", c.odom_jump_m);
+  positive("odom_jump_rad", c.odom_jump_rad);
+  non_negative(r, "jump_sigma_xy_m", c.jump_sigma_xy_m);
+  non_negative(r, "jump_sigma_theta_rad", c.jump_sigma_theta_rad);
+  non_negative(r, "missing_sigma_xy_m", c.missing_sigma_xy_m);
+  non_negative(r, "missing_sigma_theta_rad", c.missing_sigma_theta_rad);
+  r.Optional("seed", c.seed);
+  r.Finish();
+  CheckRbpfConfig(c);
+  return c;
+}
+
+}  // namespace mwf::slam::rbpf

@@ -1,0 +1,50 @@
+// Configuration of the GMapping-class RBPF back end. Defaults are OpenSLAM GMapping's (slam_gmapping
+// parameters) except the map resolution, which is the paper's 0.02 m (Table II / §III).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/slam/grid/tiled_grid.hpp"
+#include "core/slam/rbpf/motion_model.hpp"
+#include "core/slam/rbpf/scan_matcher.hpp"
+#include "core/types/pose2.hpp"
+
+namespace mwf::slam::rbpf {
+
+struct RbpfConfig {
+  int particles = 30;                // GMapping "particles"
+  grid::GridConfig grid;             // resolution_m 0.02 (GMapping "delta" = 0.05), log-odds, memory bound
+  MatcherConfig matcher;             // sigma, kernelSize, lstep, astep, iterations, lsigma, nullLikelihood
+  MotionNoise motion;                // srr, srt, str, stt
+  double ogain = 3.0;                // weight smoothing: w ∝ exp((l − lmax) / (ogain·N))
+  int lskip = 0;                     // use every (lskip+1)-th beam for matching and weighting
+  double minimum_score = 0.0;        // accept a scan match only when its score is above this
+  double linear_update_m = 1.0;      // process a scan after the robot moved this far ...
+  double angular_update_rad = 0.5;   // ... or turned this much (and always the first scan)
+  double resample_threshold = 0.5;   // resample when N_eff / N < this
+  double max_range_m = 80.0;         // beams beyond this (or the scan's range_max) are ignored
+  double max_urange_m = 80.0;        // usable range: longer beams only clear space up to it
+  Pose2 laser_pose_on_base;          // pose of the laser frame in the base frame
+  // Bad odometry: a step longer than odom_jump_m or turning more than odom_jump_rad between two
+  // scans is a jump; it and missing (non-finite) odometry are replaced by zero motion with extra
+  // Gaussian noise of the given std-devs, and the scan is processed (matched) at once.
+  double odom_jump_m = 3.0;
+  double odom_jump_rad = 2.0;
+  double jump_sigma_xy_m = 0.5;
+  double jump_sigma_theta_rad = 0.3;
+  double missing_sigma_xy_m = 0.2;
+  double missing_sigma_theta_rad = 0.1;
+  std::uint64_t seed = 1;            // random streams derive from (seed, "rbpf")
+};
+
+// Throws std::invalid_argument naming the first field out of range.
+void CheckRbpfConfig(const RbpfConfig& c);
+
+// Reads an RbpfConfig from a mapping (keys as the field names, nested `grid`, `matcher`, `motion`,
+// `laser_pose_on_base: [x, y, theta]`), starting from `defaults`; unknown keys and bad values throw
+// config::ConfigError naming file:line:col and key.
+RbpfConfig LoadRbpfConfig(config::MapReader& reader, const RbpfConfig& defaults = {});
+
+}  // namespace mwf::slam::rbpf

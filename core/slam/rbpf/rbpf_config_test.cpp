@@ -1,0 +1,72 @@
+#include "core/slam/rbpf/rbpf_config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mwf::slam::rbpf {
+namespace {
+
+RbpfConfig Load(const std::string& text) {
+  const config::Document d = config::LoadString(text, "rbpf.yaml");
+  config::MapReader r(d.root, d.file);
+  return LoadRbpfConfig(r);
+}
+
+TEST(RbpfConfig, DefaultsAreGMappings) {
+  const RbpfConfig c;
+  EXPECT_EQ(c.particles, 30);
+  EXPECT_DOUBLE_EQ(c.grid.resolution_m, 0.02);
+  EXPECT_DOUBLE_EQ(c.matcher.sigma, 0.05);
+  EXPECT_EQ(c.matcher.kernel_size, 1);
+  EXPECT_DOUBLE_EQ(c.matcher.lstep, 0.05);
+  EXPECT_DOUBLE_EQ(c.matcher.astep, 0.05);
+  EXPECT_EQ(c.matcher.iterations, 5);
+  EXPECT_DOUBLE_EQ(c.matcher.lsigma, 0.075);
+  EXPECT_DOUBLE_EQ(c.ogain, 3.0);
+  EXPECT_EQ(c.lskip, 0);
+  EXPECT_DOUBLE_EQ(c.motion.srr, 0.1);
+  EXPECT_DOUBLE_EQ(c.motion.srt, 0.2);
+  EXPECT_DOUBLE_EQ(c.motion.str, 0.1);
+  EXPECT_DOUBLE_EQ(c.motion.stt, 0.2);
+  EXPECT_DOUBLE_EQ(c.linear_update_m, 1.0);
+  EXPECT_DOUBLE_EQ(c.angular_update_rad, 0.5);
+  EXPECT_DOUBLE_EQ(c.resample_threshold, 0.5);
+  EXPECT_NO_THROW(CheckRbpfConfig(c));
+}
+
+TEST(RbpfConfig, ReadsNestedKeys) {
+  const RbpfConfig c = Load(
+      "particles: 12\ngrid: {resolution_m: 0.05, max_memory_mb: 64}\nmatcher: {sigma: 0.1, iterations: 3}\n"
+      "motion: {srr: 0.05}\nlaser_pose_on_base: [0.2, 0.0, 0.1]\nlinear_update_m: 0.5\nseed: 9\n");
+  EXPECT_EQ(c.particles, 12);
+  EXPECT_DOUBLE_EQ(c.grid.resolution_m, 0.05);
+  EXPECT_DOUBLE_EQ(c.grid.max_memory_mb, 64);
+  EXPECT_DOUBLE_EQ(c.matcher.sigma, 0.1);
+  EXPECT_EQ(c.matcher.iterations, 3);
+  EXPECT_DOUBLE_EQ(c.motion.srr, 0.05);
+  EXPECT_DOUBLE_EQ(c.motion.stt, 0.2);
+  EXPECT_DOUBLE_EQ(c.laser_pose_on_base.x, 0.2);
+  EXPECT_DOUBLE_EQ(c.laser_pose_on_base.theta, 0.1);
+  EXPECT_DOUBLE_EQ(c.linear_update_m, 0.5);
+  EXPECT_EQ(c.seed, 9u);
+}
+
+TEST(RbpfConfig, ErrorsNameFileLineAndKey) {
+  try {
+    Load("particles: 30\nmatcher:\n  sigma: -1\n");
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("rbpf.yaml:3:10: key 'matcher.sigma'"), std::string::npos) << e.what();
+  }
+  try {
+    Load("partcles: 30\n");
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Load("laser_pose_on_base: [1, 2]\n"), config::ConfigError);
+  EXPECT_THROW(Load("particles: 0\n"), config::ConfigError);
+  EXPECT_THROW(Load("grid: {resolution_m: abc}\n"), config::ConfigError);
+}
+
+}  // namespace
+}  // namespace mwf::slam::rbpf

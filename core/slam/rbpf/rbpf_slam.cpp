@@ -1,0 +1,207 @@
+#include "core/slam/rbpf/rbpf_slam.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/slam/rbpf/motion_model.hpp"
+#include "core/slam/rbpf/resampling.hpp"
+
+namespace mwf::slam::rbpf {
+namespace {
+
+bool Finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+}  // namespace
+
+RbpfSlam::RbpfSlam(const RbpfConfig& config)
+    : config_((CheckRbpfConfig(config), config)),
+      matcher_(config.matcher),
+      rng_(config.seed, "rbpf"),
+      budget_grid_(config.grid) {
+  particles_.resize(static_cast<std::size_t>(config_.particles), Particle{{}, {}, 0.0, 0.0, budget_grid_, nullptr});
+}
+
+RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) const {
+  Beams b;
+  const double max_range = std::min(config_.max_range_m, scan.range_max);
+  const double usable = std::min(config_.max_urange_m, max_range);
+  const std::size_t step = static_cast<std::size_t>(config_.lskip) + 1;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!scan.IsValid(i) || scan.ranges[i] > max_range) continue;
+    const double a = scan.Angle(i);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    const double r = scan.ranges[i];
+    if (r <= usable && i % step == 0) {
+      b.match.points.push_back(dir * r);
+      b.match.dirs.push_back(dir);
+    }
+    b.ends.push_back(dir * std::min(r, usable));
+    b.hit.push_back(r <= usable);
+  }
+  return b;
+}
+
+void RbpfSlam::Insert(Particle& p, const Beams& beams) const {
+  const Pose2 laser = p.pose * config_.laser_pose_on_base;
+  const Eigen::Vector2i from = p.map.CellOf(laser.Translation());
+  for (std::size_t i = 0; i < beams.ends.size(); ++i)
+    p.map.InsertRay(from, p.map.CellOf(laser.Transform(beams.ends[i])), beams.hit[i]);
+}
+
+void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
+  ++counters_.scans;
+  if (CheckScanConsistency(scan).has_value()) {
+    ++counters_.skipped_bad_header;
+    return;
+  }
+  if (started_ && scan.stamp_s < last_stamp_s_) {
+    ++counters_.skipped_time_backwards;
+    return;
+  }
+  const Beams beams = PrepareBeams(scan);
+  if (beams.match.points.empty()) {
+    ++counters_.skipped_no_beams;
+    return;
+  }
+  if (started_ && scan.size() != last_beam_count_) ++counters_.beam_count_changes;
+  last_beam_count_ = scan.size();
+  last_stamp_s_ = scan.stamp_s;
+
+  // Odometry step since the previous scan, with missing and jumping odometry replaced.
+  Pose2 delta;
+  if (!Finite(odom_at_scan.pose)) {
+    ++counters_.odom_missing;
+    pending_extra_xy_ = std::hypot(pending_extra_xy_, config_.missing_sigma_xy_m);
+    pending_extra_theta_ = std::hypot(pending_extra_theta_, config_.missing_sigma_theta_rad);
+    force_update_ = true;
+  } else {
+    if (have_odom_) {
+      delta = Between(last_odom_, odom_at_scan.pose);
+      if (std::hypot(delta.x, delta.y) > config_.odom_jump_m || std::abs(delta.theta) > config_.odom_jump_rad) {
+        ++counters_.odom_jumps;
+        delta = Pose2{};
+        pending_extra_xy_ = std::hypot(pending_extra_xy_, config_.jump_sigma_xy_m);
+        pending_extra_theta_ = std::hypot(pending_extra_theta_, config_.jump_sigma_theta_rad);
+        force_update_ = true;
+      }
+    }
+    last_odom_ = odom_at_scan.pose;
+    have_odom_ = true;
+  }
+
+  if (!started_) {
+    // First scan: every particle starts at the odometry pose (identity when missing) with one map.
+    started_ = true;
+    const Pose2 start = Finite(odom_at_scan.pose) ? odom_at_scan.pose : Pose2{};
+    Particle& first = particles_.front();
+    first.pose = first.pose_at_update = start;
+    Insert(first, beams);
+    for (std::size_t i = 1; i < particles_.size(); ++i) {
+      particles_[i].pose = particles_[i].pose_at_update = start;
+      particles_[i].map = first.map;  // shares every tile
+    }
+    ++counters_.processed;
+    force_update_ = false;
+    pending_extra_xy_ = pending_extra_theta_ = 0.0;
+    AppendPaths(scan.stamp_s);
+    return;
+  }
+
+  // Follow the odometry mean until the next processed scan.
+  motion_since_update_ = motion_since_update_ * delta;
+  linear_since_update_ += std::hypot(delta.x, delta.y);
+  angular_since_update_ += std::abs(delta.theta);
+  for (Particle& p : particles_) p.pose = p.pose_at_update * motion_since_update_;
+
+  if (force_update_ || linear_since_update_ >= config_.linear_update_m ||
+      angular_since_update_ >= config_.angular_update_rad) {
+    ProcessScan(beams, pending_extra_xy_, pending_extra_theta_);
+    motion_since_update_ = Pose2{};
+    linear_since_update_ = angular_since_update_ = 0.0;
+    pending_extra_xy_ = pending_extra_theta_ = 0.0;
+    force_update_ = false;
+  }
+  AppendPaths(scan.stamp_s);
+}
+
+void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_theta) {
+  ++counters_.processed;
+  const Pose2& mount = config_.laser_pose_on_base;
+  const Pose2 mount_inv = mount.Inverse();
+  std::vector<double> log_weights;
+  log_weights.reserve(particles_.size());
+  for (Particle& p : particles_) {
+    // Improved proposal (GMapping): sample the motion, then climb to the best match in this map.
+    const Pose2 sampled = SampleMotion(p.pose_at_update, motion_since_update_, config_.motion, rng_, extra_xy, extra_theta);
+    const MatchResult m = matcher_.Optimize(p.map, sampled * mount, beams.match);
+    if (m.score > config_.minimum_score) {
+      p.pose = m.laser_pose * mount_inv;
+    } else {
+      p.pose = sampled;
+      ++counters_.matches_rejected;
+    }
+    const ScanLikelihood l = matcher_.LikelihoodAndScore(p.map, p.pose * mount, beams.match);
+    p.log_weight += l.log_likelihood;
+    p.weight_sum += l.log_likelihood;
+    log_weights.push_back(p.log_weight);
+  }
+  const std::vector<double> w =
+      NormalizeLogWeights(log_weights, 1.0 / (config_.ogain * static_cast<double>(particles_.size())));
+  counters_.last_neff = EffectiveSampleSize(w);
+  if (counters_.last_neff < config_.resample_threshold * static_cast<double>(particles_.size())) {
+    ++counters_.resamplings;
+    const std::vector<int> parents = LowVarianceResample(w, rng_);
+    std::vector<Particle> next;
+    next.reserve(particles_.size());
+    for (int i : parents) {
+      next.push_back(particles_[static_cast<std::size_t>(i)]);  // map tiles and path shared
+      next.back().log_weight = 0.0;
+    }
+    particles_ = std::move(next);
+  }
+  for (Particle& p : particles_) {
+    p.pose_at_update = p.pose;
+    Insert(p, beams);
+  }
+}
+
+void RbpfSlam::AppendPaths(double stamp_s) {
+  for (Particle& p : particles_) p.path = std::make_shared<PathNode>(StampedPose{stamp_s, p.pose}, std::move(p.path));
+}
+
+int RbpfSlam::BestParticle() const {
+  int best = 0;
+  for (std::size_t i = 1; i < particles_.size(); ++i)
+    if (particles_[i].weight_sum > particles_[static_cast<std::size_t>(best)].weight_sum) best = static_cast<int>(i);
+  return best;
+}
+
+Pose2 RbpfSlam::CurrentPose() const { return particles_[static_cast<std::size_t>(BestParticle())].pose; }
+
+std::vector<StampedPose> RbpfSlam::Trajectory() const {
+  return PathOf(particles_[static_cast<std::size_t>(BestParticle())].path.get());
+}
+
+OccupancyGrid RbpfSlam::Map() const { return particles_[static_cast<std::size_t>(BestParticle())].map.ToOccupancyGrid(); }
+
+SlamStats RbpfSlam::Stats() const {
+  SlamStats s;
+  auto add = [&s](const char* k, double v) { s.values.emplace_back(k, v); };
+  add("scans", static_cast<double>(counters_.scans));
+  add("processed_scans", static_cast<double>(counters_.processed));
+  add("resamplings", static_cast<double>(counters_.resamplings));
+  add("skipped_bad_header", static_cast<double>(counters_.skipped_bad_header));
+  add("skipped_no_beams", static_cast<double>(counters_.skipped_no_beams));
+  add("skipped_time_backwards", static_cast<double>(counters_.skipped_time_backwards));
+  add("beam_count_changes", static_cast<double>(counters_.beam_count_changes));
+  add("odom_missing", static_cast<double>(counters_.odom_missing));
+  add("odom_jumps", static_cast<double>(counters_.odom_jumps));
+  add("matches_rejected", static_cast<double>(counters_.matches_rejected));
+  add("last_neff", counters_.last_neff);
+  add("live_tiles", static_cast<double>(LiveTiles()));
+  add("peak_tiles", static_cast<double>(PeakTiles()));
+  add("peak_map_mb", static_cast<double>(PeakTiles() * grid::TileBudget::kTileBytes) / 1048576.0);
+  return s;
+}
+
+}  // namespace mwf::slam::rbpf

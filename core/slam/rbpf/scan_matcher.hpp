@@ -1,0 +1,63 @@
+// GMapping-style scan matcher (Grisetti, Stachniss, Burgard 2007, §IV; OpenSLAM GMapping's
+// ScanMatcher::score / likelihoodAndScore / optimize): each beam end point is scored by the nearest
+// occupied cell within a (2k+1)² kernel whose cell one step back along the beam is not occupied
+// (so the back side of a wall does not match); the pose is found by hill climbing with step halving.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/slam/grid/tiled_grid.hpp"
+#include "core/types/pose2.hpp"
+
+namespace mwf::slam::rbpf {
+
+struct MatcherConfig {
+  double sigma = 0.05;            // score kernel: exp(-d²/sigma), d in m (GMapping "sigma")
+  int kernel_size = 1;            // search window half-size in cells (GMapping "kernelSize")
+  double lstep = 0.05;            // initial linear step of the hill climber (m)
+  double astep = 0.05;            // initial angular step (rad)
+  int iterations = 5;             // number of step halvings (GMapping "iterations")
+  double lsigma = 0.075;          // likelihood: -d²/lsigma per beam (GMapping "lsigma")
+  double null_likelihood = -0.5;  // per beam with no match, divided by lsigma (GMapping "nullLikelihood")
+  float occupied_logodds = 0.0f;  // a cell is occupied when its log-odds is above this
+};
+
+// End points and unit directions of the beams used for matching, in the laser frame.
+struct MatchBeams {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<Eigen::Vector2d> dirs;
+};
+
+struct ScanLikelihood {
+  double score = 0.0;           // sum of exp(-d²/sigma) over matched beams
+  double log_likelihood = 0.0;  // sum of -d²/lsigma (matched) or null_likelihood/lsigma (unmatched)
+  int matched = 0;              // beams with an occupied cell in the kernel
+};
+
+struct MatchResult {
+  Pose2 laser_pose;
+  double score = 0.0;
+  int evaluations = 0;  // number of score evaluations
+};
+
+class ScanMatcher {
+ public:
+  explicit ScanMatcher(const MatcherConfig& config);
+  const MatcherConfig& config() const { return config_; }
+  // Score of the beams placed at `laser_pose` (map frame) against `map`.
+  double Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
+  // Score and log-likelihood of the beams at `laser_pose`.
+  ScanLikelihood LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
+                                    const MatchBeams& beams) const;
+  // Hill climbing from `initial` over x, y, theta (steps halved `iterations` times); returns the
+  // best pose found and its score.
+  MatchResult Optimize(const grid::LogOddsGrid& map, const Pose2& initial, const MatchBeams& beams) const;
+
+ private:
+  // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
+  double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
+  MatcherConfig config_;
+};
+
+}  // namespace mwf::slam::rbpf

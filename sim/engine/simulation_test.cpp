@@ -160,7 +160,7 @@ TEST(Simulation, DeterministicOutputsHashToAConstant) {
   // Without people (whose gait belongs to agents/) the hash covers robot, physics, laser and
   // odometry only; it changes only when their behaviour does (as in Box2D's determinism test).
   const std::uint64_t b = HashRun(42, nullptr, false);
-  EXPECT_EQ(b, 0xbc304e2ac8d323ddull) << "hash 0x" << std::hex << b;
+  EXPECT_EQ(b, 0xca482991eda1207eull) << "hash 0x" << std::hex << b;
 }
 
 TEST(ScriptedDriver, FollowsTheRouteToItsEnd) {

@@ -1,6 +1,7 @@
 #include "sim/physics/physics_world.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mwf::sim {
@@ -62,6 +63,7 @@ PhysicsWorld::PhysicsWorld(const world::Geometry& geometry) : world_(b2Vec2(0.0f
     fd.userData.pointer = kTagStatic;
     static_body_->CreateFixture(&fd);
     ++static_fixtures_;
+    static_circles_.push_back({post.center, post.radius_m, kTagStatic});
   }
 }
 
@@ -71,6 +73,7 @@ void PhysicsWorld::AddEdge(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   if ((a - b).norm() < 1e-6) return;  // Box2D rejects zero-length edges
   b2EdgeShape edge;
   edge.SetTwoSided(V(a), V(b));
+  static_segments_.push_back({a, b, kTagStatic});
   b2FixtureDef fd;
   fd.shape = &edge;
   fd.userData.pointer = kTagStatic;
@@ -91,6 +94,7 @@ void PhysicsWorld::AddSolid(const world::Solid& solid) {
       fd.userData.pointer = kTagStatic;
       static_body_->CreateFixture(&fd);
       ++static_fixtures_;
+      for (std::size_t i = 0; i < pts.size(); ++i) static_segments_.push_back({pts[i], pts[(i + 1) % pts.size()], kTagStatic});
       return;
     }
   }
@@ -158,6 +162,27 @@ RayHit PhysicsWorld::CastRay(const Eigen::Vector2d& origin, const Eigen::Vector2
   world_.RayCast(&cb, p1, p2);
   if (cb.best_tag == kTagNone) return {};
   return {true, static_cast<double>(cb.best_fraction) * max_range_m, LabelOfTag(cb.best_tag)};
+}
+
+void PhysicsWorld::CastScan(const BeamFan& fan, const Pose2& sensor, double max_range_m, std::vector<double>* ranges,
+                            std::vector<BeamLabel>* labels) const {
+  const auto n = static_cast<std::size_t>(fan.count());
+  ranges->assign(n, max_range_m);
+  tags_.assign(n, kTagNone);
+  SweepSegments(fan, sensor, max_range_m, static_segments_, ranges->data(), tags_.data());
+  SweepCircles(fan, sensor, max_range_m, static_circles_, ranges->data(), tags_.data());
+  leg_circles_.clear();
+  for (const auto& leg : legs_) {
+    const b2Vec2 p = leg.body->GetPosition();
+    const double r = leg.body->GetFixtureList()->GetShape()->m_radius;
+    leg_circles_.push_back({{p.x, p.y}, r, LegTag(leg.person_id, leg.leg)});
+  }
+  SweepCircles(fan, sensor, max_range_m, leg_circles_, ranges->data(), tags_.data());
+  labels->resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    (*labels)[k] = LabelOfTag(tags_[k]);
+    if (tags_[k] == kTagNone) (*ranges)[k] = std::numeric_limits<double>::infinity();
+  }
 }
 
 void PhysicsWorld::Listener::BeginContact(b2Contact* contact) {

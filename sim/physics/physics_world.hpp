@@ -10,6 +10,7 @@
 
 #include "agents/person_state.hpp"
 #include "core/types/pose2.hpp"
+#include "sim/physics/beam_sweep.hpp"
 #include "sim/physics/labels.hpp"
 #include "worlds/geometry.hpp"
 
@@ -55,6 +56,12 @@ class PhysicsWorld {
   // (robot fixtures are ignored).
   RayHit CastRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double max_range_m) const;
 
+  // Casts every beam of `fan` from the sensor pose (world frame) against the static structure and
+  // the legs as they are now: true ranges (m) of hits closer than max_range_m, +Inf and
+  // HitKind::kNothing where a beam hits nothing. Same hits as CastRay per beam (beam_sweep.hpp).
+  void CastScan(const BeamFan& fan, const Pose2& sensor, double max_range_m, std::vector<double>* ranges,
+                std::vector<BeamLabel>* labels) const;
+
   const ContactCounts& contacts() const { return listener_.counts; }
   b2World& box2d() { return world_; }
   int static_fixture_count() const { return static_fixtures_; }
@@ -81,6 +88,10 @@ class PhysicsWorld {
   b2Body* robot_ = nullptr;
   std::vector<LegBody> legs_;
   int static_fixtures_ = 0;
+  std::vector<SweepSegment> static_segments_;
+  std::vector<SweepCircle> static_circles_;
+  mutable std::vector<SweepCircle> leg_circles_;  // scratch for CastScan
+  mutable std::vector<std::uintptr_t> tags_;      // scratch for CastScan
 };
 
 }  // namespace mwf::sim

@@ -7,16 +7,8 @@
 
 namespace mwf::sim {
 
-LaserModel::LaserModel(const LaserConfig& config, Rng rng) : config_(config), rng_(rng) {
-  const int n = config_.beam_count();
-  cos_.resize(static_cast<std::size_t>(n));
-  sin_.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    const double a = config_.angle_min_rad() + i * config_.angle_increment_rad();
-    cos_[static_cast<std::size_t>(i)] = std::cos(a);
-    sin_[static_cast<std::size_t>(i)] = std::sin(a);
-  }
-}
+LaserModel::LaserModel(const LaserConfig& config, Rng rng)
+    : config_(config), rng_(rng), fan_(config.angle_min_rad(), config.angle_increment_rad(), config.beam_count()) {}
 
 LaserScan LaserModel::EmptyScan(double stamp_s) const {
   LaserScan s;
@@ -54,22 +46,17 @@ float LaserModel::Measure(double true_m) {
 void LaserModel::Scan(const PhysicsWorld& world, const Pose2& laser_in_world, double stamp_s, LaserScan* scan,
                       std::vector<BeamLabel>* labels) {
   *scan = EmptyScan(stamp_s);
-  const std::size_t n = cos_.size();
+  world.CastScan(fan_, laser_in_world, config_.range_max_m, &true_ranges_, labels);
+  const std::size_t n = true_ranges_.size();
   scan->ranges.resize(n);
-  labels->resize(n);
-  const Eigen::Vector2d origin = laser_in_world.Translation();
-  const double c = std::cos(laser_in_world.theta), s = std::sin(laser_in_world.theta);
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d dir(c * cos_[i] - s * sin_[i], s * cos_[i] + c * sin_[i]);
-    const RayHit hit = world.CastRay(origin, dir, config_.range_max_m);
-    if (!hit.hit) {
+    if ((*labels)[i].kind == HitKind::kNothing) {
       scan->ranges[i] = std::numeric_limits<float>::infinity();
-      (*labels)[i] = BeamLabel{};
       continue;
     }
-    const float r = Measure(hit.range_m);
+    const float r = Measure(true_ranges_[i]);
     scan->ranges[i] = r;
-    (*labels)[i] = std::isfinite(r) ? hit.label : BeamLabel{};
+    if (!std::isfinite(r)) (*labels)[i] = BeamLabel{};
   }
 }
 

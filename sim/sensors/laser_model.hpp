@@ -4,7 +4,8 @@
 // No-return convention (ROS REP 117): a beam that hits nothing within range_max, or whose measured
 // range exceeds range_max, reports +Inf; a measured range below range_min reports -Inf. Either way
 // its label is HitKind::kNothing (the label describes the point the scan reports).
-// All beams of a scan are cast at the scan's stamp (time_increment_s = 0: no motion skew).
+// All beams of a scan are cast at the scan's stamp (time_increment_s = 0: no motion skew), by
+// PhysicsWorld::CastScan (exact beam sweep; the same hits as Box2D ray casts).
 #pragma once
 
 #include <vector>
@@ -34,7 +35,8 @@ class LaserModel {
  private:
   LaserConfig config_;
   Rng rng_;
-  std::vector<double> cos_, sin_;  // beam directions in the laser frame
+  BeamFan fan_;
+  std::vector<double> true_ranges_;  // scratch
 };
 
 // Every `factor`-th beam of `scan` (and of `labels` when given), starting at beam 0: 1081 beams at

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "hw/scip/scip_client.hpp"
 #include "hw/scip/scip_codec.hpp"
 #include "hw/scip/scip_emulator.hpp"
 #include "hw/scip/utm30lx.hpp"
@@ -209,6 +210,31 @@ TEST(ScipEmulator, ServesOverTcp) {
   ::send(fd, "QT\n", 3, 0);
   ::close(fd);
   emu.Stop();
+}
+
+TEST(ScipClient, GrabsScansFromTheEmulator) {
+  int calls = 0;
+  ScipEmulator emu([&] {
+    LaserScan s = SimScan();
+    s.ranges[540] = 1.0f + 0.5f * static_cast<float>(calls++);
+    return s;
+  });
+  emu.Start(0);
+  ScipTcpClient client("127.0.0.1", emu.port(), 2000);
+  const SensorSpec spec = client.ReadSpec();
+  EXPECT_EQ(spec.model, "UTM-30LX");
+  EXPECT_EQ(spec.ares, 1440);
+  EXPECT_EQ(spec.afrt, 540);
+  EXPECT_EQ(spec.dmax_mm, 60000);
+  const LaserScan a = client.GrabScan(MeasureCommand{}, 1.0, spec);
+  const LaserScan b = client.GrabScan(MeasureCommand{}, 1.025, spec);
+  ASSERT_EQ(a.size(), 1081u);
+  EXPECT_FLOAT_EQ(a.ranges[540], 1.0f);
+  EXPECT_FLOAT_EQ(b.ranges[540], 1.5f);
+  EXPECT_DOUBLE_EQ(a.Angle(540), 0.0);
+  EXPECT_EQ(client.Command("VV").status, "00");
+  EXPECT_THROW(ScipTcpClient("127.0.0.1", 1, 100), std::runtime_error);  // nothing listens on port 1
+  EXPECT_THROW(ScipTcpClient("localhost", emu.port(), 100), std::runtime_error);  // IPv4 literal only
 }
 
 }  // namespace

@@ -51,6 +51,8 @@ template <>
 OdometryMsg DecodeAs<OdometryMsg>(std::span<const std::uint8_t> d) { return DecodeOdometry(d); }
 template <>
 PersonArray DecodeAs<PersonArray>(std::span<const std::uint8_t> d) { return DecodePersonArray(d); }
+template <>
+BeamLabels DecodeAs<BeamLabels>(std::span<const std::uint8_t> d) { return DecodeBeamLabels(d); }
 
 template <typename T>
 const rosbag::MessageType& TypeOf();
@@ -64,6 +66,8 @@ template <>
 const rosbag::MessageType& TypeOf<OdometryMsg>() { return OdometryType(); }
 template <>
 const rosbag::MessageType& TypeOf<PersonArray>() { return PersonArrayType(); }
+template <>
+const rosbag::MessageType& TypeOf<BeamLabels>() { return BeamLabelsType(); }
 
 }  // namespace
 
@@ -93,6 +97,9 @@ void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, c
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const PersonArray& m) {
   bag.Write(topic, PersonArrayType(), time, Encode(m));
 }
+void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const BeamLabels& m) {
+  bag.Write(topic, BeamLabelsType(), time, Encode(m));
+}
 
 std::vector<LaserScan> ReadLaserScans(const rosbag::BagReader& bag, const std::string& topic) {
   std::vector<LaserScan> out;
@@ -119,5 +126,6 @@ template std::vector<Stamped<TFMessage>> ReadTopic<TFMessage>(const rosbag::BagR
 template std::vector<Stamped<TwistMsg>> ReadTopic<TwistMsg>(const rosbag::BagReader&, const std::string&);
 template std::vector<Stamped<OdometryMsg>> ReadTopic<OdometryMsg>(const rosbag::BagReader&, const std::string&);
 template std::vector<Stamped<PersonArray>> ReadTopic<PersonArray>(const rosbag::BagReader&, const std::string&);
+template std::vector<Stamped<BeamLabels>> ReadTopic<BeamLabels>(const rosbag::BagReader&, const std::string&);
 
 }  // namespace mwf::ros_msgs

@@ -32,6 +32,7 @@ void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, c
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const TwistMsg& m);
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const OdometryMsg& m);
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const PersonArray& m);
+void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const BeamLabels& m);
 
 // Every sensor_msgs/LaserScan on `topic`, in time order. Throws rosbag::BagError when the topic is
 // absent or has another type/md5, DecodeError (with the message's record time) on a bad message.
@@ -39,7 +40,7 @@ std::vector<LaserScan> ReadLaserScans(const rosbag::BagReader& bag, const std::s
 // Every nav_msgs/Odometry on `topic` converted to mwf::Odometry, in time order.
 std::vector<Odometry> ReadOdometry(const rosbag::BagReader& bag, const std::string& topic);
 // Every message of type T on `topic` in time order, checked against T's type name and md5sum.
-// T is one of PoseArray, TFMessage, TwistMsg, OdometryMsg, PersonArray.
+// T is one of PoseArray, TFMessage, TwistMsg, OdometryMsg, PersonArray, BeamLabels.
 template <typename T>
 std::vector<Stamped<T>> ReadTopic(const rosbag::BagReader& bag, const std::string& topic);
 

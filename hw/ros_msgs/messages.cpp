@@ -1,6 +1,8 @@
 // Wire codecs of the messages in messages.hpp (ROS 1 serialisation: fields in definition order).
 #include "hw/ros_msgs/messages.hpp"
 
+#include <stdexcept>
+
 namespace mwf::ros_msgs {
 namespace {
 
@@ -120,6 +122,39 @@ Bytes Encode(const PersonArray& m) {
     w.Put(p.id);
   }
   return w.Take();
+}
+
+Bytes Encode(const BeamLabels& m) {
+  if (m.person_id.size() != m.kind.size() || m.leg.size() != m.kind.size()) {
+    throw std::invalid_argument("mwf_msgs/BeamLabels: kind, person_id and leg need one entry per beam");
+  }
+  RosWriter w;
+  Put(w, m.header);
+  w.PutLength(m.kind.size());
+  for (std::uint8_t k : m.kind) w.Put(k);
+  w.PutLength(m.person_id.size());
+  for (std::uint32_t id : m.person_id) w.Put(id);
+  w.PutLength(m.leg.size());
+  for (std::int8_t l : m.leg) w.Put(l);
+  return w.Take();
+}
+
+BeamLabels DecodeBeamLabels(std::span<const std::uint8_t> data) {
+  RosReader r(data, "mwf_msgs/BeamLabels");
+  BeamLabels m;
+  m.header = GetHeader(r);
+  m.kind.resize(r.GetLength("kind", 1));
+  for (std::uint8_t& k : m.kind) k = r.Get<std::uint8_t>("kind[]");
+  m.person_id.resize(r.GetLength("person_id", 4));
+  for (std::uint32_t& id : m.person_id) id = r.Get<std::uint32_t>("person_id[]");
+  m.leg.resize(r.GetLength("leg", 1));
+  for (std::int8_t& l : m.leg) l = r.Get<std::int8_t>("leg[]");
+  r.ExpectEnd();
+  if (m.person_id.size() != m.kind.size() || m.leg.size() != m.kind.size()) {
+    throw DecodeError("mwf_msgs/BeamLabels: kind, person_id and leg have " + std::to_string(m.kind.size()) + ", " +
+                      std::to_string(m.person_id.size()) + " and " + std::to_string(m.leg.size()) + " entries");
+  }
+  return m;
 }
 
 Header DecodeHeader(std::span<const std::uint8_t> data) {

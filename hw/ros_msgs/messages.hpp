@@ -84,6 +84,18 @@ struct PersonArray {
   friend bool operator==(const PersonArray&, const PersonArray&) = default;
 };
 
+// mwf_msgs/BeamLabels: the simulator's per-beam ground truth of one scan (same header as the scan):
+// kind[i] 0 nothing / 1 static structure / 2 person; person_id[i] (1-based, 0 = none); leg[i] 0 left,
+// 1 right, -1 none. Definition: "Header header, uint8 NOTHING=0, uint8 STATIC=1, uint8 PERSON=2,
+// uint8[] kind, uint32[] person_id, int8[] leg".
+struct BeamLabels {
+  Header header;
+  std::vector<std::uint8_t> kind;
+  std::vector<std::uint32_t> person_id;
+  std::vector<std::int8_t> leg;
+  friend bool operator==(const BeamLabels&, const BeamLabels&) = default;
+};
+
 // Bag types (name, real ROS md5sum, full definition text).
 const rosbag::MessageType& HeaderType();       // std_msgs/Header
 const rosbag::MessageType& LaserScanType();    // sensor_msgs/LaserScan
@@ -92,6 +104,7 @@ const rosbag::MessageType& TFMessageType();    // tf2_msgs/TFMessage
 const rosbag::MessageType& TwistType();        // geometry_msgs/Twist
 const rosbag::MessageType& OdometryType();     // nav_msgs/Odometry
 const rosbag::MessageType& PersonArrayType();  // leg_tracker/PersonArray
+const rosbag::MessageType& BeamLabelsType();   // mwf_msgs/BeamLabels
 
 // Encoders: the ROS wire bytes of the message.
 Bytes Encode(const Header& m);
@@ -100,6 +113,7 @@ Bytes Encode(const TFMessage& m);
 Bytes Encode(const TwistMsg& m);
 Bytes Encode(const OdometryMsg& m);
 Bytes Encode(const PersonArray& m);
+Bytes Encode(const BeamLabels& m);  // throws std::invalid_argument unless the three arrays have one size
 
 // Decoders: parse exactly one message filling all of `data`; throw DecodeError naming type, field
 // and byte offset on short, over-long or inconsistent data (lengths are bounded by the bytes left).
@@ -109,6 +123,7 @@ TFMessage DecodeTFMessage(std::span<const std::uint8_t> data);
 TwistMsg DecodeTwist(std::span<const std::uint8_t> data);
 OdometryMsg DecodeOdometry(std::span<const std::uint8_t> data);
 PersonArray DecodePersonArray(std::span<const std::uint8_t> data);
+BeamLabels DecodeBeamLabels(std::span<const std::uint8_t> data);  // also rejects arrays of unequal size
 
 // sensor_msgs/LaserScan from an mwf scan: header seq = `seq`, stamp = scan.stamp_s (nearest ns),
 // frame_id = scan.frame_id; angles, times and ranges narrowed to float32 as ROS stores them.

@@ -102,6 +102,15 @@ TEST(Codecs, PersonArrayRoundTrip) {
   ExpectRoundTrip(m, DecodePersonArray);
 }
 
+TEST(Codecs, BeamLabelsRoundTrip) {
+  BeamLabels m{MakeHeader(), {0, 1, 2, 2}, {0, 0, 3, 3}, {-1, -1, 0, 1}};
+  ExpectRoundTrip(m, DecodeBeamLabels);
+  EXPECT_EQ(BeamLabelsType().name, "mwf_msgs/BeamLabels");
+  EXPECT_EQ(BeamLabelsType().md5sum, RosMd5("mwf_msgs/BeamLabels", BeamLabelsType().definition));
+  m.leg.pop_back();
+  EXPECT_THROW(Encode(m), std::invalid_argument);
+}
+
 LaserScan MakeScan() {
   LaserScan s;
   s.stamp_s = 10.025;
@@ -211,11 +220,15 @@ TEST(BagIo, RunBagRoundTrip) {
       WriteMessage(bag, kTruthPeopleTopic, t, PersonArray{{k, t, "map"}, {{PoseFromPose2({2, 1, 0}), 0}}});
       WriteMessage(bag, kTruthLegsTopic, t, PoseArray{{k, t, "map"}, {PoseFromPose2({2, 1.1, 0}), PoseFromPose2({2, 0.9, 0})}});
       WriteMessage(bag, kTruthOdomTopic, t, OdometryFromMwf({s.stamp_s, {1, 2, 3}, {}}, "map", "base_link_truth", k));
+      WriteMessage(bag, kTruthScanLabelsTopic, t,
+                   BeamLabels{{k, t, "laser"}, std::vector<std::uint8_t>(1081, 1), std::vector<std::uint32_t>(1081, 0),
+                              std::vector<std::int8_t>(1081, -1)});
     }
     bag.Close();
   }
   rosbag::BagReader bag(path);
-  EXPECT_EQ(bag.Topics().size(), 7u);
+  EXPECT_EQ(bag.Topics().size(), 8u);
+  EXPECT_EQ(ReadTopic<BeamLabels>(bag, kTruthScanLabelsTopic).at(5).msg.kind.size(), 1081u);
   const auto got = ReadLaserScans(bag, kScanTopic);
   ASSERT_EQ(got.size(), 20u);
   for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(got[k].ranges[k], 5.0f);

@@ -42,6 +42,9 @@ const std::map<std::string, Def>& Defs() {
         {"std_msgs/Header"}}},
       {"leg_tracker/Person", {"geometry_msgs/Pose pose\nuint32 id\n", {"geometry_msgs/Pose"}}},
       {"leg_tracker/PersonArray", {"Header header\nPerson[] people\n", {"std_msgs/Header", "leg_tracker/Person"}}},
+      {"mwf_msgs/BeamLabels",
+       {"Header header\nuint8 NOTHING=0\nuint8 STATIC=1\nuint8 PERSON=2\nuint8[] kind\nuint32[] person_id\nint8[] leg\n",
+        {"std_msgs/Header"}}},
   };
   return d;
 }
@@ -94,6 +97,11 @@ const rosbag::MessageType& OdometryType() {
 }
 const rosbag::MessageType& PersonArrayType() {
   static const rosbag::MessageType t = Build("leg_tracker/PersonArray");
+  return t;
+}
+
+const rosbag::MessageType& BeamLabelsType() {
+  static const rosbag::MessageType t = Build("mwf_msgs/BeamLabels");
   return t;
 }
 

@@ -21,5 +21,7 @@ inline constexpr const char* kTruthPeopleTopic = "/truth/people";
 // every leg: geometry_msgs/PoseArray in "map", two poses per person in /truth/people order (left, right);
 // one per scan.
 inline constexpr const char* kTruthLegsTopic = "/truth/legs";
+// per-beam labels of each /scan: mwf_msgs/BeamLabels with the scan's header.
+inline constexpr const char* kTruthScanLabelsTopic = "/truth/scan_labels";
 
 }  // namespace mwf::ros_msgs

@@ -1,0 +1,31 @@
+// Registers the Cartographer-class graph SLAM back end as `--slam graph` (core/slam/graph).
+#include <algorithm>
+
+#include "bench/cli/slam_backends.hpp"
+#include "core/config/yaml_reader.hpp"
+#include "core/slam/graph/graph_slam.hpp"
+
+namespace mwf::cli {
+namespace {
+
+std::unique_ptr<slam::Slam> MakeGraphBackend(const SlamBackendOptions& o) {
+  slam::graph::GraphSlamConfig c;
+  if (!o.config_path.empty()) {
+    const config::Document d = config::LoadFile(o.config_path);
+    config::MapReader r(d.root, d.file);
+    c = slam::graph::LoadGraphSlamConfig(r);
+  }
+  if (o.resolution_m) {
+    // The exported map and the fine submap grids follow the requested resolution.
+    c.map_resolution_m = *o.resolution_m;
+    c.submaps.resolution_m = *o.resolution_m;
+    c.submaps.coarse_resolution_m = std::max(c.submaps.coarse_resolution_m, *o.resolution_m);
+  }
+  if (o.laser_pose_on_base) c.laser_in_base = *o.laser_pose_on_base;
+  return slam::MakeGraphSlam(c);  // deterministic: the seed is not used
+}
+
+const SlamBackendRegistrar kGraph("graph", MakeGraphBackend);
+
+}  // namespace
+}  // namespace mwf::cli

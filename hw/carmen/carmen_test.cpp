@@ -15,10 +15,18 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDeg = M_PI / 180.0;
 
+// A per-process scratch folder, removed when the test program exits.
 fs::path TempDir() {
-  const fs::path d = fs::temp_directory_path() / ("mwf_hw_carmen_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("mwf_hw_carmen_test_" + std::to_string(::getpid()));
+    ~Scratch() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static const Scratch scratch;
+  fs::create_directories(scratch.dir);
+  return scratch.dir;
 }
 
 TEST(CarmenGeometry, CountRule) {

@@ -204,6 +204,13 @@ TEST(BagIo, RunBagRoundTrip) {
   const fs::path dir = fs::temp_directory_path() / ("mwf_hw_msgs_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / "run.bag").string();
+  struct Cleanup {
+    fs::path d;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(d, ec);
+    }
+  } cleanup{dir};
   std::vector<LaserScan> scans;
   {
     rosbag::BagWriter bag(path);

@@ -105,6 +105,13 @@ TEST(RealBags, TruncatedAndCorruptedCopies) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   const fs::path dir = fs::temp_directory_path() / ("mwf_hw_real_bag_" + std::to_string(::getpid()));
   fs::create_directories(dir);
+  struct Cleanup {
+    fs::path d;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(d, ec);
+    }
+  } cleanup{dir};
   const fs::path copy = dir / "copy.bag";
   auto write = [&](const std::string& b) {
     std::ofstream out(copy, std::ios::binary | std::ios::trunc);

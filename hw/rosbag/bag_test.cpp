@@ -19,10 +19,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A per-process scratch folder, removed when the test program exits.
 fs::path TempDir() {
-  const fs::path d = fs::temp_directory_path() / ("mwf_hw_bag_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("mwf_hw_bag_test_" + std::to_string(::getpid()));
+    ~Scratch() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static const Scratch scratch;
+  fs::create_directories(scratch.dir);
+  return scratch.dir;
 }
 
 std::vector<std::uint8_t> ReadFile(const fs::path& p) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace mwf::agents {
 namespace {
@@ -46,6 +47,7 @@ WalkStats Walk(double v, double seconds, double alpha = 0.13) {
     EXPECT_LT(std::min(a, b), 1e-9) << "one leg is always in stance";
   }
   s.separable_fraction = static_cast<double>(sep) / n;
+  std::printf("v=%.1f m/s: legs separable at alpha=%.2f m in %.0f%% of states\n", v, alpha, 100.0 * s.separable_fraction);
   s.steps = g.Steps() - steps0;
   return s;
 }
@@ -56,6 +58,57 @@ TEST(Gait, LegsSeparableAtAlphaMostOfTheTimeAndMergeSometimes) {
     EXPECT_GE(s.separable_fraction, 0.5) << "v=" << v;
     EXPECT_LT(s.separable_fraction, 0.98) << "v=" << v;
     EXPECT_TRUE(s.merged_sometimes) << "v=" << v;
+  }
+}
+
+// Number of clusters a 0.25-degree laser at `eye` sees on the two legs, splitting consecutive hits
+// farther apart than alpha (the segmentation of Leigh et al. 2015 / the paper's alpha).
+int LaserClusters(const Gait& g, const Eigen::Vector2d& eye, double alpha) {
+  const double step = 0.25 * M_PI / 180.0;
+  const Eigen::Vector2d mid = (g.Legs()[0].center + g.Legs()[1].center) / 2.0 - eye;
+  const double a0 = std::atan2(mid.y(), mid.x());
+  int clusters = 0;
+  bool have_prev = false;
+  Eigen::Vector2d prev = Eigen::Vector2d::Zero();
+  for (double a = a0 - 0.3; a <= a0 + 0.3; a += step) {
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    double best = 1e9;
+    for (const auto& leg : g.Legs()) {
+      const Eigen::Vector2d oc = eye - leg.center;
+      const double b = oc.dot(d), c = oc.squaredNorm() - leg.radius_m * leg.radius_m, disc = b * b - c;
+      if (disc >= 0.0 && -b - std::sqrt(disc) > 0.0) best = std::min(best, -b - std::sqrt(disc));
+    }
+    if (best > 1e8) continue;
+    const Eigen::Vector2d hit = eye + best * d;
+    if (!have_prev || (hit - prev).norm() > alpha) ++clusters;
+    prev = hit;
+    have_prev = true;
+  }
+  return clusters;
+}
+
+TEST(Gait, LaserFromBehindSeesTwoLegClustersMostOfTheTime) {
+  // The following robot's view: a laser 1.8 m behind a person walking at the scenarios' leader
+  // speed (0.45 m/s) and at a normal 1 m/s.
+  for (double v : {0.45, 1.0}) {
+    GaitParams p;
+    Gait g(p, {0, 0}, 0.0);
+    const double dt = 0.0125;
+    double x = 0.0;
+    int frames = 0, two = 0, one = 0;
+    for (double t = 0; t < 12.0; t += dt) {
+      x += v * dt;
+      g.Step(dt, {x, 0}, 0.0, v);
+      if (t < 2.0) continue;
+      const int n = LaserClusters(g, {x - 1.8, 0.0}, 0.13);
+      ++frames;
+      two += n == 2;
+      one += n == 1;
+    }
+    EXPECT_GE(static_cast<double>(two) / frames, 0.5) << "v=" << v;
+    EXPECT_GT(one, 0) << "the legs never merged in the scan, v=" << v;
+    std::printf("laser 1.8 m behind, v=%.2f m/s: 2 clusters in %.0f%% of scans, 1 cluster in %.0f%%\n", v,
+                100.0 * two / frames, 100.0 * one / frames);
   }
 }
 

@@ -133,6 +133,7 @@ Registration Register(const Points& reference, const Points& moving, const AdnnC
   const NearestIndex ref_index(reference);
   std::vector<Pose2> starts = PcaCandidates(reference, moving);
   if (config.try_identity) starts.push_back(Pose2{});
+  starts.insert(starts.end(), config.extra_starts.begin(), config.extra_starts.end());
   Registration best;
   best.score_m = std::numeric_limits<double>::infinity();
   for (const Pose2& start : starts) {

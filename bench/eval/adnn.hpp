@@ -24,6 +24,9 @@ struct AdnnConfig {
   int icp_max_iterations = 100;
   double icp_max_correspondence_m = 1.0;  // pairs farther apart are ignored by ICP
   double icp_tolerance_m = 1e-6;          // stop when the transform moves less than this
+  // Further ICP starts (estimate → ground truth), e.g. the robot's start pose in the world when the
+  // estimate is in the SLAM map frame: useful when PCA axes are ambiguous (square rooms).
+  std::vector<Pose2> extra_starts;
 };
 
 // Result of registering `moving` onto `reference`.
@@ -53,7 +56,7 @@ std::vector<Pose2> PcaCandidates(const Points& reference, const Points& moving);
 // Point-to-point ICP of `moving` onto `reference` from `initial` (closed-form SE(2) per iteration).
 Registration Icp(const Points& reference, const Points& moving, const Pose2& initial, const AdnnConfig& config);
 // Registration of `moving` onto `reference`: ICP from every PCA candidate (and the identity when
-// config.try_identity), keeping the lowest score.
+// config.try_identity, and each of config.extra_starts), keeping the lowest score.
 Registration Register(const Points& reference, const Points& moving, const AdnnConfig& config);
 // Mean distance from each point of `from` to its nearest point of `to` (kd-tree); 0 for empty
 // `from`, throws std::invalid_argument for empty `to` with non-empty `from`.

@@ -67,6 +67,27 @@ INSTANTIATE_TEST_SUITE_P(Transforms, RecoverTransform,
                          ::testing::Values(Pose2{1.5, -0.7, 0.3}, Pose2{-2.0, 4.0, -1.2}, Pose2{0.4, 0.2, 3.12},
                                            Pose2{3.0, -1.0, -3.1}, Pose2{0.0, 0.0, M_PI}));
 
+TEST(Adnn, ExtraStartRescuesASymmetricRoom) {
+  // A square room with a single post: PCA axes are arbitrary; a start near the truth finds it.
+  world::Geometry g;
+  world::Wall w;
+  w.points = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  w.closed = true;
+  g.walls.push_back(w);
+  world::Post p;
+  p.center = {1.0, 3.0};
+  p.radius_m = 0.2;
+  g.posts.push_back(p);
+  const Points gt = OccupiedPoints(RasterizeGeometry(g, 0.05));
+  const Pose2 a{2.0, 1.0, 1.2};
+  const Points est = Apply(a, gt);
+  AdnnConfig c;
+  c.extra_starts = {Pose2{-1.0, -1.0, -1.1}};
+  const AdnnResult r = ComputeAdnn(gt, est, c);
+  ExpectPoseNear(r.est_to_gt, a.Inverse(), 1e-6, 1e-6);
+  EXPECT_NEAR(r.gt_to_est_m, 0.0, 1e-6);
+}
+
 TEST(Adnn, MapAgainstItselfIsZero) {
   const OccupancyGrid g = RasterizeGeometry(LRoom(), 0.02);
   const AdnnResult r = ComputeAdnn(g, g);

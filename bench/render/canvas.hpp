@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/render/image.hpp"
@@ -123,10 +124,23 @@ class Canvas {
                  double head_px = 8.0);
   // A pose as an arrow of length_m along its heading, with a dot at its position.
   void DrawPose(const Pose2& pose, double length_m, Rgba c, double width_px = 1.5);
-  // A bar of length_m world metres (default 1 m) with end ticks, in the bottom-left corner.
+  // A bar of length_m world metres (default 1 m) with end ticks and its length as text ("1 m"),
+  // in the bottom-left corner.
   void DrawScaleBar(double length_m = 1.0, Rgba c = colors::kBlack);
   // Legend swatches (filled squares) stacked in the top-right corner, one per colour.
   void DrawLegendSwatches(const std::vector<Rgba>& entries, double swatch_px = 10.0);
+
+  // Text in a 5×7 bitmap font (letters, digits, space and . , : - + = _ / % ( ) #;
+  // any other character draws as a filled box), `scale` pixels per font pixel, its top-left corner
+  // at top_left_px (image coordinates, rounded to whole pixels).
+  void DrawTextPx(const Eigen::Vector2d& top_left_px, const std::string& text, Rgba c, int scale = 1);
+  // Same with the top-left corner at a world point moved by offset_px (image coordinates).
+  void DrawLabel(const Eigen::Vector2d& p_world, const std::string& text, Rgba c, int scale = 1,
+                 const Eigen::Vector2d& offset_px = Eigen::Vector2d(4.0, -10.0));
+  // Width in pixels of `text` drawn at `scale`.
+  static int TextWidthPx(const std::string& text, int scale = 1);
+  // A legend box in the top-right corner: one colour swatch and label per entry.
+  void DrawLegend(const std::vector<std::pair<Rgba, std::string>>& entries, int scale = 1);
 
   // The rendered pixels so far (top row first).
   Image Read() const;

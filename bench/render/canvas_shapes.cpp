@@ -2,6 +2,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "bench/render/canvas.hpp"
 #include "bench/render/canvas_impl.hpp"
@@ -90,6 +91,9 @@ void Canvas::DrawScaleBar(double length_m, Rgba c) {
   gl::Segment({x0, y0}, {x0 + len, y0}, 3.0);
   gl::Segment({x0 + 1.0, y0 - 1.5}, {x0 + 1.0, y0 + 6.0}, 2.0);
   gl::Segment({x0 + len - 1.0, y0 - 1.5}, {x0 + len - 1.0, y0 + 6.0}, 2.0);
+  char label[32];
+  std::snprintf(label, sizeof label, "%g m", length_m);
+  DrawTextPx({x0 + len + 4.0, impl_->height - y0 - 7.0}, label, c, 1);
 }
 
 void Canvas::DrawLegendSwatches(const std::vector<Rgba>& entries, double swatch_px) {

@@ -53,6 +53,7 @@ Image RenderOverlay(const OccupancyGrid& gt, const OccupancyGrid& est, const std
     canvas.DrawPolyline(pts, o.path_color, o.path_width_px);
   }
   if (o.scale_bar) canvas.DrawScaleBar(1.0, colors::kBlack);
+  if (o.legend) canvas.DrawLegend({{o.gt_color, "ground truth"}, {o.est_color, "estimate"}});
   return canvas.Read();
 }
 

@@ -22,13 +22,14 @@ struct OverlayOptions {
   Rgba path_color = colors::kGreen;
   double path_width_px = 1.5;
   bool scale_bar = true;  // a 1 m bar in the bottom-left corner
+  bool legend = true;      // "ground truth" / "estimate" swatches in the top-right corner
   double padding_m = 0.25;  // blank world margin around the drawn cells and path
 };
 
 // White background, occupied ground-truth cells red, occupied estimate cells blue on top, then the
 // path (poses in the estimate's frame) as a polyline, then a 1 m scale bar. The view covers the
 // occupied cells of both maps (estimate transformed by est_to_gt; a map with none counts whole)
-// and the path, plus padding_m.
+// and the path, plus padding_m; then the legend.
 Image RenderOverlay(const OccupancyGrid& gt, const OccupancyGrid& est, const std::vector<Pose2>& path = {},
                     const OverlayOptions& options = {});
 

@@ -125,6 +125,7 @@ TEST(Overlay, GroundTruthRedEstimateBlue) {
   o.margin_px = 0;
   o.scale_bar = false;
   o.padding_m = 0.0;
+  o.legend = false;
   const Image img = RenderOverlay(gt, est, {}, o);
   ASSERT_EQ(img.width, 200);
   ASSERT_EQ(img.height, 200);
@@ -176,6 +177,28 @@ TEST(Scene, ScanPointsTakeTheirBeamColours) {
   EXPECT_EQ(PixelAt(c, img, 5.0, 8.0), colors::kGreen);
   EXPECT_EQ(PixelAt(c, img, 0.0, 5.0), colors::kWhite);
   EXPECT_THROW(DrawScan(c, scan, Pose2{}, std::vector<Rgba>{colors::kRed}), RenderError);
+}
+
+TEST(Canvas, TextPixelsFollowTheFont) {
+  Canvas c(60, 30);
+  c.DrawTextPx({10, 10}, "1", colors::kBlack, 2);  // row 0 of '1' is "..#..": pixels x 14-15
+  const Image img = c.Read();
+  EXPECT_EQ(img.At(14, 10), colors::kBlack);
+  EXPECT_EQ(img.At(15, 11), colors::kBlack);
+  EXPECT_EQ(img.At(12, 10), colors::kWhite);
+  EXPECT_EQ(img.At(16, 10), colors::kWhite);
+  EXPECT_EQ(img.At(12, 22), colors::kBlack);  // bottom row ".###." at y 22-23, x 12-17
+  EXPECT_EQ(img.At(17, 23), colors::kBlack);
+  EXPECT_EQ(img.At(18, 23), colors::kWhite);
+  EXPECT_EQ(Canvas::TextWidthPx("1 m", 2), (3 * 6 - 1) * 2);
+  Canvas d(120, 60);
+  d.DrawLegend({{colors::kRed, "ground truth"}, {colors::kBlue, "estimate"}});
+  d.DrawScaleBar(1.0);
+  const Image li = d.Read();
+  int red = 0;
+  for (int y = 0; y < li.height; ++y)
+    for (int x = 0; x < li.width; ++x) red += li.At(x, y) == colors::kRed;
+  EXPECT_EQ(red, 7 * 7);  // one 7×7 swatch
 }
 
 TEST(Canvas, SameInputGivesSamePngBytes) {

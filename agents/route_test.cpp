@@ -113,5 +113,27 @@ TEST(RouteFollower, SlowsDownInTightTurns) {
   EXPECT_TRUE(f.Finished());
 }
 
+TEST(RouteFollower, UTurnAndDegenerateRoutesStayFinite) {
+  FollowerLimits lim;
+  RouteFollower f({0, 0}, 0.0, {{{3, 0}, 0.0, 0.0}, {{0, 0}, 0.0, 0.0}}, lim);
+  for (int i = 0; i < 4000 && !f.Finished(); ++i) {
+    f.Step(0.01, false);
+    ASSERT_TRUE(std::isfinite(f.Position().x()) && std::isfinite(f.Position().y()) && std::isfinite(f.Heading()));
+  }
+  EXPECT_TRUE(f.Finished());
+  EXPECT_NEAR(f.Position().norm(), 0.0, 1e-9);
+  RouteFollower none({1, 2}, 0.5, {}, lim);
+  none.Step(0.1, false);
+  EXPECT_TRUE(none.Finished());
+  EXPECT_EQ(none.Position(), Eigen::Vector2d(1, 2));
+  EXPECT_EQ(none.Heading(), 0.5);
+  // A waypoint on the start with a pause: stand there first, then go.
+  RouteFollower here({0, 0}, 0.0, {{{0, 0}, 0.0, 1.0}, {{1, 0}, 0.0, 0.0}}, lim);
+  for (int i = 0; i < 90; ++i) here.Step(0.01, false);
+  EXPECT_EQ(here.Position().x(), 0.0);
+  for (int i = 0; i < 500; ++i) here.Step(0.01, false);
+  EXPECT_NEAR(here.Position().x(), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace mwf::agents

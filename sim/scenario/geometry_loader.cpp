@@ -81,8 +81,12 @@ Eigen::Vector2d ReadSize(MapReader& r, const std::string& key, const Eigen::Vect
   const YAML::Node n = r.Node(key, required);
   Eigen::Vector2d s = def;
   if (n.IsDefined() && !n.IsNull()) {
-    if (n.IsScalar()) s.setConstant(config::ConvertNode<double>(n, r.file(), r.KeyPath(key)));
-    else s = ReadPoint(n, r.file(), r.KeyPath(key));
+    if (n.IsScalar()) {
+      s.setConstant(config::ConvertNode<double>(n, r.file(), r.KeyPath(key)));
+    } else {
+      r.Expect(n.IsSequence() && n.size() == 2, key, "sizes [length, width] in metres or one number for a square");
+      s = ReadPoint(n, r.file(), r.KeyPath(key));
+    }
   }
   r.Expect(s.x() > 0.0 && s.y() > 0.0, key, "positive sizes [length, width] in metres");
   return s;

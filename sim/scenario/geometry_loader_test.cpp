@@ -95,6 +95,8 @@ TEST(GeometryLoader, NegativeAndZeroSizes) {
              "w.yaml:5:32: key 'posts[0].radius_m': expected a positive number (metres), got '0'");
   EXPECT_HAS(Err(std::string(kRoom) + "chairs:\n  - {center: [5, 5], size_m: -0.4}\n"),
              "key 'chairs[0].size_m': expected positive sizes");
+  EXPECT_HAS(Err(std::string(kRoom) + "chairs:\n  - {center: [5, 5], size_m: [0.4]}\n"),
+             "w.yaml:5:30: key 'chairs[0].size_m': expected sizes [length, width] in metres or one number for a square, got a list");
   EXPECT_HAS(Err(std::string(kRoom) + "chairs:\n  - {center: [5, 5], leg_radius_m: -0.01}\n"),
              "key 'chairs[0].leg_radius_m': expected a positive number");
   EXPECT_HAS(Err(std::string(kRoom) + "chairs:\n  - {center: [5, 5], size_m: 0.02}\n"),

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "agents/crowd.hpp"
@@ -133,6 +134,30 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedScenario,
                          ::testing::Values("corridor_no_people", "corridor_1_person", "corridor_2_people",
                                            "meeting_room_no_people", "meeting_room_1_person",
                                            "meeting_room_2_people"));
+
+// Bit-exact hash of every leg position over a scripted run of the crowd.
+std::uint64_t CrowdHash(const Scenario& s, std::uint64_t seed) {
+  agents::Crowd crowd(s.people, Rng(seed, "crowd"));
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (double t = 0.0; t < s.duration_s; t += 0.025) {
+    crowd.Step(t, 0.025, s.robot.start);
+    for (const auto& p : crowd.States())
+      for (const auto& leg : p.legs)
+        for (double v : {leg.center.x(), leg.center.y()}) {
+          std::uint64_t bits = 0;
+          std::memcpy(&bits, &v, sizeof bits);
+          h = (h ^ bits) * 0x100000001b3ull;
+        }
+  }
+  return h;
+}
+
+TEST(ShippedScenarios, CrowdIsDeterministicPerSeed) {
+  const Scenario s = LoadScenario(kWorlds + "scenarios/corridor_2_people.yaml");
+  const std::uint64_t a = CrowdHash(s, s.seed);
+  EXPECT_EQ(a, CrowdHash(s, s.seed));
+  EXPECT_NE(a, CrowdHash(s, s.seed + 1));
+}
 
 TEST(ShippedScenarios, EveryFileInTheFolderLoads) {
   int n = 0;

@@ -2,7 +2,6 @@
 // cluster_features.hpp; own implementation.
 #include "core/perception/cluster_features.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -20,21 +19,14 @@ double AngleCcw(const Vec& a, const Vec& b) {
   return th;
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
+// Median of v (reorders v): mean of the two middle values for an even count.
+double Median(std::vector<double>& v) {
   const std::size_t n = v.size();
-  return 0.5 * (v[(n - 1) / 2] + v[n / 2]);
-}
-
-// Mean and population standard deviation of `v` (0, 0 when empty).
-std::pair<double, double> MeanStd(const std::vector<double>& v) {
-  if (v.empty()) return {0.0, 0.0};
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  const double mean = sum / static_cast<double>(v.size());
-  double ss = 0.0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return {mean, std::sqrt(ss / static_cast<double>(v.size()))};
+  const auto hi = v.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(v.begin(), hi, v.end());
+  const double upper = *hi;
+  if (n % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), hi));
 }
 
 // Occlusion flag for a cluster end point `end` whose neighbour beam is `neighbour` (may be out of range).
@@ -70,23 +62,25 @@ FeatureVector ComputeFeatures(const Cluster& cluster, const LaserScan& scan) {
 
   // Mean and component-wise median.
   Vec mean = Vec::Zero();
-  std::vector<double> xs, ys;
-  xs.reserve(n);
-  ys.reserve(n);
-  for (const auto& q : p) {
-    mean += q;
-    xs.push_back(q.x());
-    ys.push_back(q.y());
-  }
+  for (const auto& q : p) mean += q;
   mean /= nd;
-  const Vec median(Median(std::move(xs)), Median(std::move(ys)));
+  std::vector<double> buf(n);
+  for (std::size_t i = 0; i < n; ++i) buf[i] = p[i].x();
+  const double median_x = Median(buf);
+  for (std::size_t i = 0; i < n; ++i) buf[i] = p[i].y();
+  const Vec median(median_x, Median(buf));
 
-  double sum_sq = 0.0, sum_med = 0.0;
-  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  // Second moments about the mean; sums for the circle fit (points relative to the mean).
+  double sum_sq = 0.0, sum_med = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0, sxr = 0.0, syr = 0.0;
   for (const auto& q : p) {
     const Vec d = q - mean;
-    sum_sq += d.squaredNorm();
-    scatter += d * d.transpose();
+    const double r2 = d.squaredNorm();
+    sum_sq += r2;
+    sxx += d.x() * d.x();
+    sxy += d.x() * d.y();
+    syy += d.y() * d.y();
+    sxr += d.x() * r2;
+    syr += d.y() * r2;
     sum_med += (q - median).norm();
   }
   f[0] = static_cast<float>(n);
@@ -95,29 +89,21 @@ FeatureVector ComputeFeatures(const Cluster& cluster, const LaserScan& scan) {
   f[3] = Finite((p.back() - p.front()).norm());
 
   // Linearity: residual of the total-least-squares line = smallest eigenvalue of the scatter matrix.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(scatter, Eigen::EigenvaluesOnly);
-  const double linearity = std::max(0.0, eig.eigenvalues()(0));
+  const double half_tr = 0.5 * (sxx + syy);
+  const double root = std::sqrt(std::max(0.0, 0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy));
+  const double linearity = std::max(0.0, half_tr - root);
+  const double lambda_max = half_tr + root;
   f[4] = Finite(linearity);
 
-  // Circle fit (Kåsa): x² + y² = 2a·x + 2b·y + c on points relative to the mean (for conditioning).
+  // Circle fit (Kåsa): |d|² = 2a·dx + 2b·dy + c in mean-centred coordinates. The normal equations
+  // decouple: S·(a, b) = ½(Σ dx|d|², Σ dy|d|²) with S the scatter matrix, c = Σ|d|² / n.
   double radius = kMaxRadius, circularity = linearity;
-  if (n >= 3) {
-    Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 3);
-    Eigen::VectorXd b(static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec d = p[i] - mean;
-      const auto r = static_cast<Eigen::Index>(i);
-      A(r, 0) = 2.0 * d.x();
-      A(r, 1) = 2.0 * d.y();
-      A(r, 2) = 1.0;
-      b(r) = d.squaredNorm();
-    }
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-    qr.setThreshold(1e-9);
-    const Eigen::Vector3d sol = qr.rank() == 3 ? Eigen::Vector3d(qr.solve(b)) : Eigen::Vector3d(0, 0, -1);
-    const Vec centre(sol(0), sol(1));
-    const double r_sq = sol(2) + centre.squaredNorm();
-    const double r = r_sq > 0.0 ? std::sqrt(r_sq) : 0.0;
+  const double det = sxx * syy - sxy * sxy;
+  if (n >= 3 && linearity > 1e-12 * lambda_max && det > 0.0) {
+    const double a = 0.5 * (syy * sxr - sxy * syr) / det;
+    const double b = 0.5 * (sxx * syr - sxy * sxr) / det;
+    const Vec centre(a, b);
+    const double r = std::sqrt(sum_sq / nd + centre.squaredNorm());
     if (std::isfinite(r) && r > 0.0 && r < kMaxRadius) {
       radius = r;
       circularity = 0.0;
@@ -130,34 +116,39 @@ FeatureVector ComputeFeatures(const Cluster& cluster, const LaserScan& scan) {
   f[5] = Finite(circularity);
   f[6] = Finite(radius);
 
-  // Boundary length and regularity.
-  std::vector<double> seg;
-  seg.reserve(n);
-  for (std::size_t i = 0; i + 1 < n; ++i) seg.push_back((p[i + 1] - p[i]).norm());
-  double length = 0.0;
-  for (double s : seg) length += s;
+  // Boundary length and regularity (population std of the n − 1 segment lengths).
+  double length = 0.0, length_sq = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double l = (p[i + 1] - p[i]).norm();
+    length += l;
+    length_sq += l * l;
+  }
   f[7] = Finite(length);
-  f[8] = Finite(MeanStd(seg).second);
+  if (n >= 2) {
+    const double m = length / (nd - 1.0);
+    f[8] = Finite(std::sqrt(std::max(0.0, length_sq / (nd - 1.0) - m * m)));
+  }
 
   // Curvature, angular difference, inscribed angles over interior points.
-  double curvature = 0.0;
-  std::vector<double> ang, iav;
+  double curvature = 0.0, ang_sum = 0.0, iav_sum = 0.0, iav_sq = 0.0;
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Vec to_next = p[i + 1] - p[i];
     const Vec to_prev = p[i - 1] - p[i];
-    const double a = to_next.norm(), c = to_prev.norm(), bl = (p[i + 1] - p[i - 1]).norm();
-    const double twice_area = std::abs(Cross(to_next, to_prev));
-    const double denom = a * bl * c;
-    curvature += denom > 0.0 ? 2.0 * twice_area / denom : 0.0;
-    ang.push_back(AngleCcw(to_next, to_prev));
-    iav.push_back(AngleCcw(p.back() - p[i], p.front() - p[i]));
+    const double denom = to_next.norm() * to_prev.norm() * (p[i + 1] - p[i - 1]).norm();
+    curvature += denom > 0.0 ? 2.0 * std::abs(Cross(to_next, to_prev)) / denom : 0.0;
+    ang_sum += AngleCcw(to_next, to_prev);
+    const double iav = AngleCcw(p.back() - p[i], p.front() - p[i]);
+    iav_sum += iav;
+    iav_sq += iav * iav;
   }
-  const double interior = static_cast<double>(ang.size());
-  f[9] = interior > 0 ? Finite(curvature / interior) : 0.f;
-  f[10] = Finite(MeanStd(ang).first);
-  const auto [iav_mean, iav_std] = MeanStd(iav);
-  f[11] = Finite(iav_mean);
-  f[12] = Finite(iav_std);
+  if (n >= 3) {
+    const double interior = nd - 2.0;
+    f[9] = Finite(curvature / interior);
+    f[10] = Finite(ang_sum / interior);
+    const double iav_mean = iav_sum / interior;
+    f[11] = Finite(iav_mean);
+    f[12] = Finite(std::sqrt(std::max(0.0, iav_sq / interior - iav_mean * iav_mean)));
+  }
 
   const double distance = median.norm();
   f[13] = Finite(distance);

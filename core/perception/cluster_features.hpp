@@ -8,7 +8,7 @@
 //  2 avg_median_dev       Σ|p_i − d| / n
 //  3 width                |p_n − p_1|
 //  4 linearity            Σ (distance of p_i to the total-least-squares line through m)²  (= smallest eigenvalue of the scatter)
-//  5 circularity          Σ (r − |p_i − c|)² for the algebraic (Kåsa) circle fit (c, r); = linearity when the fit degenerates
+//  5 circularity          Σ (r − |p_i − c|)² for the algebraic (Kåsa) circle fit (c, r); = linearity when the points are collinear
 //  6 radius               r of that circle fit, capped at kMaxRadius (100 m) for (near-)collinear points
 //  7 boundary_length      Σ_{i<n} |p_{i+1} − p_i|
 //  8 boundary_regularity  population standard deviation of the n − 1 segment lengths |p_{i+1} − p_i|

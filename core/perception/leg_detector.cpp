@@ -14,7 +14,9 @@ LegDetector::LegDetector(const PerceptionConfig& config) : config_(config) {
 
 std::vector<ClassifiedCluster> LegDetector::Classify(const LaserScan& scan) const {
   std::vector<ClassifiedCluster> out;
-  const std::vector<Cluster> clusters = SegmentScan(scan, config_.cluster_distance_m, config_.min_cluster_points);
+  if (!directions_.Matches(scan)) directions_ = BeamDirections::For(scan);
+  const std::vector<Cluster> clusters =
+      SegmentScan(scan, config_.cluster_distance_m, config_.min_cluster_points, directions_);
   out.reserve(clusters.size());
   for (const Cluster& c : clusters) {
     ClassifiedCluster cc;
@@ -22,8 +24,7 @@ std::vector<ClassifiedCluster> LegDetector::Classify(const LaserScan& scan) cons
     cc.first_beam = c.beams.front();
     cc.last_beam = c.beams.back();
     cc.num_points = c.size();
-    const double range = cc.centre.norm();
-    if (range >= config_.min_cluster_range_m && range <= config_.max_cluster_range_m) {
+    if (ShouldClassify(config_, cc.centre.norm(), (c.points.back() - c.points.front()).norm())) {
       cc.confidence = forest_.Confidence(ComputeFeatures(c, scan));
       cc.is_leg = cc.confidence >= config_.min_confidence;
     }

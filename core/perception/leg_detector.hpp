@@ -13,8 +13,8 @@
 namespace mwf::perception {
 
 // One classified cluster: its centre (sensor frame, m), forest confidence, whether it is a leg
-// (confidence ≥ γ) and its first/last beam. Clusters outside [min, max]_cluster_range_m get
-// confidence 0 and are never legs.
+// (confidence ≥ γ) and its first/last beam. Clusters outside [min, max]_cluster_range_m or wider
+// than max_cluster_width_m get confidence 0 and are never legs.
 struct ClassifiedCluster {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   double confidence = 0.0;
@@ -33,7 +33,8 @@ class LegDetector {
   explicit LegDetector(const PerceptionConfig& config);
 
   // Every cluster of `scan` (beam order) with its confidence: the tracker uses the non-leg ones for
-  // free space. Empty and all-invalid scans give none; never NaN.
+  // free space. Empty and all-invalid scans give none; never NaN. Caches the beam directions of the
+  // last scan geometry, so one detector must not be used from two threads at once.
   std::vector<ClassifiedCluster> Classify(const LaserScan& scan) const;
   // The leg detections of `scan` (sensor frame), in beam order.
   std::vector<LegDetection> Detect(const LaserScan& scan) const;
@@ -44,6 +45,7 @@ class LegDetector {
  private:
   PerceptionConfig config_;
   LegForest forest_;
+  mutable BeamDirections directions_;
 };
 
 }  // namespace mwf::perception

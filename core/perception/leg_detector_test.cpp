@@ -91,6 +91,15 @@ TEST(LegDetectorTest, ClustersOutsideTheRangeWindowAreNeverLegs) {
   EXPECT_TRUE(det.Detect(RoomScan({{2.0, 0.4}})).empty());
 }
 
+TEST(LegDetectorTest, ClustersWiderThanTheWidthWindowAreNeverLegs) {
+  PerceptionConfig cfg;
+  LegForest forest = SyntheticForest(cfg);
+  cfg.max_cluster_width_m = 0.05;  // narrower than a 0.12 m leg
+  const LegDetector det(cfg, forest);
+  EXPECT_TRUE(det.Detect(RoomScan({{2.0, 0.4}})).empty());
+  for (const auto& c : det.Classify(RoomScan({{2.0, 0.4}}))) EXPECT_EQ(c.confidence, 0.0);
+}
+
 TEST(LegDetectorTest, MissingModelFileIsAClearError) {
   PerceptionConfig cfg;
   cfg.model_path = "/nonexistent/legs.yml";
@@ -110,7 +119,8 @@ TEST(PerceptionConfigTest, LoadsAndValidates) {
   EXPECT_EQ(c.min_cluster_points, 4);
   EXPECT_EQ(c.min_confidence, 0.5);
   for (const char* bad : {"min_confidence: 1.5\n", "cluster_distance_m: 0\n", "min_cluster_points: 0\n",
-                          "max_cluster_range_m: -1\n", "alpha: 0.1\n"}) {
+                          "max_cluster_range_m: -1\n", "alpha: 0.1\n",
+                          "max_cluster_width_m: 0\n", "min_cluster_range_m: 5\nmax_cluster_range_m: 4\n"}) {
     auto d = config::LoadString(bad, "bad.yaml");
     config::MapReader rb(d.root, d.file);
     EXPECT_THROW(LoadPerceptionConfig(rb), config::ConfigError) << bad;

@@ -12,9 +12,9 @@
 namespace mwf::perception {
 
 struct ForestTrainOptions {
-  int num_trees = 50;           // trees in the forest
-  int max_depth = 20;           // maximum tree depth
-  int min_sample_count = 3;     // a node with fewer samples is not split
+  int num_trees = 40;           // trees in the forest
+  int max_depth = 10;           // maximum tree depth (keeps shipped models small)
+  int min_sample_count = 10;    // a node with fewer samples is not split
   int active_var_count = 4;     // features tried at each split (leg_tracker: 2; sqrt(17) ≈ 4)
   std::uint64_t seed = 1;       // training is a pure function of (samples, labels, options)
 };

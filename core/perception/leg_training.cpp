@@ -9,8 +9,7 @@ namespace mwf::perception {
 namespace {
 
 bool InRange(const Cluster& c, const PerceptionConfig& config) {
-  const double r = c.Centre().norm();
-  return r >= config.min_cluster_range_m && r <= config.max_cluster_range_m;
+  return ShouldClassify(config, c.Centre().norm(), (c.points.back() - c.points.front()).norm());
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ struct LabelledSample {
 };
 
 // Features of every cluster of `scan` (segmented with config's α, β) whose centre lies within the
-// config's classification range — what the detector would classify. Labelled non-leg.
+// config's classification windows (ShouldClassify) — what the detector would classify. Labelled non-leg.
 std::vector<LabelledSample> ClusterSamples(const LaserScan& scan, const PerceptionConfig& config);
 
 // Clusters of `scan` whose centre is within `match_radius_m` of one of `leg_positions` (scan frame),

@@ -13,6 +13,7 @@ PerceptionConfig LoadPerceptionConfig(config::MapReader& reader) {
   reader.Optional("model_path", c.model_path);
   reader.Optional("min_cluster_range_m", c.min_cluster_range_m);
   reader.Optional("max_cluster_range_m", c.max_cluster_range_m);
+  reader.Optional("max_cluster_width_m", c.max_cluster_width_m);
   reader.Expect(std::isfinite(c.cluster_distance_m) && c.cluster_distance_m > 0.0, "cluster_distance_m",
                 "a distance > 0 m");
   reader.Expect(c.min_cluster_points >= 1, "min_cluster_points", "a whole number >= 1");
@@ -21,15 +22,22 @@ PerceptionConfig LoadPerceptionConfig(config::MapReader& reader) {
                 "a distance >= 0 m");
   reader.Expect(std::isfinite(c.max_cluster_range_m) && c.max_cluster_range_m > c.min_cluster_range_m,
                 "max_cluster_range_m", "a distance greater than min_cluster_range_m");
+  reader.Expect(std::isfinite(c.max_cluster_width_m) && c.max_cluster_width_m > 0.0, "max_cluster_width_m",
+                "a width > 0 m");
   reader.Finish();
   return c;
+}
+
+bool ShouldClassify(const PerceptionConfig& config, double centre_range_m, double width_m) {
+  return centre_range_m >= config.min_cluster_range_m && centre_range_m <= config.max_cluster_range_m &&
+         width_m <= config.max_cluster_width_m;
 }
 
 std::string ModelDirectory() { return MWF_PERCEPTION_MODEL_DIR; }
 
 std::string DefaultModelPath(double angle_increment_rad) {
-  const double deg = std::abs(angle_increment_rad) * 180.0 / M_PI;
-  return ModelDirectory() + (deg <= 0.3 ? "/legs_combined.yml.gz" : "/legs_real.yml.gz");
+  (void)angle_increment_rad;  // one shipped model (real data) serves every resolution so far
+  return ModelDirectory() + "/legs_real.yml.gz";
 }
 
 }  // namespace mwf::perception

@@ -81,5 +81,23 @@ TEST(SegmentScanTest, CentreIsMeanAndAnyResolutionWorks) {
   }
 }
 
+TEST(SegmentScanTest, CachedDirectionsGiveIdenticalClusters) {
+  LaserScan s = MakeScan(1081, -0.75 * M_PI, 0.25 * M_PI / 180.0, 31.0f);
+  testing::DrawCircle(s, 2.0, 0.3, 0.06);
+  testing::DrawCircle(s, 1.0, -1.0, 0.3);
+  const BeamDirections dirs = BeamDirections::For(s);
+  const auto a = SegmentScan(s, 0.13, 3);
+  const auto b = SegmentScan(s, 0.13, 3, dirs);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].beams, b[k].beams);
+    EXPECT_EQ(a[k].points, b[k].points);
+  }
+  LaserScan other = s;
+  other.angle_min += 0.01;  // geometry mismatch: directions ignored
+  EXPECT_FALSE(dirs.Matches(other));
+  EXPECT_EQ(SegmentScan(other, 0.13, 3, dirs).size(), SegmentScan(other, 0.13, 3).size());
+}
+
 }  // namespace
 }  // namespace mwf::perception

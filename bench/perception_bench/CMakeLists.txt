@@ -1,0 +1,20 @@
+# Leg-detector data sets (real bags, simulation), `mwf train-legs`, data tests and benchmark.
+set(_sources real_data.cpp train_legs.cpp)
+set(_libs mwf_perception mwf_ros_msgs)
+if(TARGET mwf_sim AND TARGET mwf_scenario)  # sim/ is added before bench/
+  list(APPEND _sources sim_data.cpp)
+  list(APPEND _libs mwf_sim mwf_scenario)
+endif()
+mwf_library(mwf_perception_data SOURCES ${_sources} LIBS ${_libs})
+target_compile_definitions(mwf_perception_data PRIVATE MWF_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+if(TARGET mwf_sim AND TARGET mwf_scenario)
+  target_compile_definitions(mwf_perception_data PUBLIC MWF_PERCEPTION_HAVE_SIM=1)
+endif()
+mwf_cli_link(mwf_perception_data)
+mwf_test(mwf_perception_data_test LABEL data SOURCES real_data_test.cpp LIBS mwf_perception_data)
+
+if(TARGET benchmark::benchmark AND MWF_BUILD_BENCH)
+  add_executable(perception_bench perception_bench.cpp)
+  target_link_libraries(perception_bench PRIVATE mwf_perception benchmark::benchmark)
+  mwf_warnings(perception_bench)
+endif()

@@ -1,0 +1,122 @@
+// `mwf train-legs` (Leigh et al. 2015, leg_tracker's train_leg_detector): data sets, training, held-out
+// precision/recall.
+#include "bench/perception_bench/train_legs.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "bench/perception_bench/real_data.hpp"
+#include "core/types/rng.hpp"
+#ifdef MWF_PERCEPTION_HAVE_SIM
+#include "bench/perception_bench/sim_data.hpp"
+#endif
+
+namespace mwf::perception {
+namespace {
+
+bool Wants(const TrainLegsOptions& o, const std::string& source) {
+  return o.train_on.empty() || std::find(o.train_on.begin(), o.train_on.end(), source) != o.train_on.end();
+}
+
+void Count(const std::vector<LabelledSample>& s, long& pos, long& neg) {
+  for (const auto& x : s) (x.is_leg ? pos : neg) += 1;
+}
+
+}  // namespace
+
+TrainLegsReport RunTrainLegs(const TrainLegsOptions& o) {
+  if (o.real_dir.empty() && o.sim_scans <= 0) throw std::invalid_argument("train-legs: give --real DIR and/or --sim N_SCANS");
+  for (const auto& t : o.train_on) {
+    if (t != "real" && t != "sim") throw std::invalid_argument("train-legs: --train-on takes 'real' or 'sim', got '" + t + "'");
+    if (t == "real" && o.real_dir.empty()) throw std::invalid_argument("train-legs: --train-on real needs --real DIR");
+    if (t == "sim" && o.sim_scans <= 0) throw std::invalid_argument("train-legs: --train-on sim needs --sim N_SCANS");
+  }
+  struct Source {
+    std::string name;
+    std::vector<LabelledSample> train, test;
+    std::vector<LabelledScan> test_scans;
+  };
+  std::vector<Source> sources;
+  if (!o.real_dir.empty()) {
+    RealSplit split = BuildRealSplit(o.real_dir, o.config, o.heldout_positive);
+    sources.push_back({"real", std::move(split.train), std::move(split.test), std::move(split.test_scans)});
+    std::fprintf(stderr, "real: held out %s and the last 25%% of negative_2.bag\n", split.heldout_bag.c_str());
+  }
+  if (o.sim_scans > 0) {
+#ifdef MWF_PERCEPTION_HAVE_SIM
+    SimSplit split = BuildSimSplit(o.sim_scans, o.seed, o.config);
+    sources.push_back({"sim", std::move(split.train), std::move(split.test), {}});
+#else
+    throw std::invalid_argument("train-legs: --sim needs the simulator (sim/), which this build lacks");
+#endif
+  }
+
+  if (!(o.negative_keep_fraction > 0.0 && o.negative_keep_fraction <= 1.0))
+    throw std::invalid_argument("train-legs: --neg-keep must be in (0, 1]");
+  std::vector<FeatureVector> x;
+  std::vector<bool> y;
+  TrainLegsReport report;
+  Rng rng(o.seed, "train_legs_undersample");
+  for (auto& s : sources) {
+    if (!Wants(o, s.name)) continue;
+    report.trained_on += (report.trained_on.empty() ? "" : "+") + s.name;
+    for (const auto& smp : s.train) {
+      if (!smp.is_leg && rng.Uniform() >= o.negative_keep_fraction) continue;
+      x.push_back(smp.features);
+      y.push_back(smp.is_leg);
+    }
+  }
+  ForestTrainOptions fo = o.forest;
+  fo.seed = o.seed;
+  LegForest forest;
+  const auto t0 = std::chrono::steady_clock::now();
+  forest.Train(x, y, fo);
+  report.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  for (const auto& s : sources) {
+    HeldOutResult r;
+    r.source = s.name;
+    if (Wants(o, s.name)) Count(s.train, r.train_pos, r.train_neg);  // before undersampling
+    Count(s.test, r.test_pos, r.test_neg);
+    r.counts = Evaluate(forest, s.test, o.config.min_confidence);
+    if (!s.test_scans.empty()) {
+      const LabelRecall lr = MeasureLabelRecall(s.test_scans, o.config, forest);
+      r.labels = lr.labels;
+      r.labels_found = lr.found;
+    }
+    report.results.push_back(r);
+  }
+  if (!o.out_model.empty()) forest.Save(o.out_model);
+  if (!o.report_json.empty()) {
+    std::ofstream out(o.report_json);
+    out << ReportJson(report, o);
+    if (!out) throw std::runtime_error("train-legs: cannot write report '" + o.report_json + "'");
+  }
+  return report;
+}
+
+std::string ReportJson(const TrainLegsReport& report, const TrainLegsOptions& o) {
+  std::ostringstream j;
+  j << "{\n  \"trained_on\": \"" << report.trained_on << "\",\n  \"seed\": " << o.seed
+    << ",\n  \"trees\": " << o.forest.num_trees << ",\n  \"negative_keep_fraction\": " << o.negative_keep_fraction << ",\n  \"min_confidence\": " << o.config.min_confidence
+    << ",\n  \"train_seconds\": " << report.train_seconds << ",\n  \"model\": \"" << o.out_model
+    << "\",\n  \"heldout\": [";
+  for (std::size_t i = 0; i < report.results.size(); ++i) {
+    const HeldOutResult& r = report.results[i];
+    j << (i ? "," : "") << "\n    {\"source\": \"" << r.source << "\", \"train_pos\": " << r.train_pos
+      << ", \"train_neg\": " << r.train_neg << ", \"test_pos\": " << r.test_pos << ", \"test_neg\": " << r.test_neg
+      << ", \"tp\": " << r.counts.true_pos << ", \"fp\": " << r.counts.false_pos << ", \"fn\": " << r.counts.false_neg
+      << ", \"tn\": " << r.counts.true_neg << ", \"precision\": " << r.counts.Precision()
+      << ", \"recall\": " << r.counts.Recall();
+    if (r.labels) j << ", \"labels\": " << r.labels << ", \"labels_found\": " << r.labels_found;
+    j << "}";
+  }
+  j << "\n  ]\n}\n";
+  return j.str();
+}
+
+}  // namespace mwf::perception

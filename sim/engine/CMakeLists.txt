@@ -2,3 +2,4 @@
 mwf_library(mwf_sim SOURCES sim_config.cpp simulation.cpp scripted_driver.cpp output_hash.cpp
             LIBS mwf_sim_robot mwf_sim_sensors mwf_scenario mwf_agents mwf_config)
 mwf_test(mwf_sim_test SOURCES simulation_test.cpp LIBS mwf_sim)
+mwf_test(mwf_sim_scenario_test LABEL scenario SOURCES scenario_run_test.cpp LIBS mwf_sim)

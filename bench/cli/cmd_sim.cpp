@@ -1,0 +1,170 @@
+// `mwf sim SCENARIO [--seed N] [--out DIR]`: simulates a scenario with the robot on its scripted
+// route and writes a run folder: run.yaml (resolved configuration and output summary), log.bag
+// (ROS 1), log.carmen + log_541.carmen (CARMEN FLASER/ODOM, full and 0.5° resolution) and
+// scene.png. Everything is written to a hidden sibling folder that is renamed into place only
+// when the run succeeded, so a failed run leaves nothing that looks like a result.
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "bench/cli/command.hpp"
+#include "bench/render/canvas.hpp"
+#include "bench/render/scene.hpp"
+#include "sim/engine/output_hash.hpp"
+#include "sim/engine/scripted_driver.hpp"
+#include "sim/engine/simulation.hpp"
+#include "sim/record/recorders.hpp"
+#include "sim/scenario/geometry_query.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace mwf::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using render::Rgba;
+
+struct SimOptions {
+  std::string scenario;
+  std::optional<std::uint64_t> seed;
+  std::string out;
+};
+
+Rgba PersonColor(std::size_t i) {
+  static const Rgba kColors[] = {render::colors::kOrange, render::colors::kMagenta, render::colors::kCyan,
+                                 render::colors::kGreen};
+  return kColors[i % 4];
+}
+
+// The world, the robot's true path (blue), people's paths (one colour each) and the scan that saw
+// people best, its points coloured by label: static structure red, each person in its colour.
+void DrawScene(const scenario::Scenario& sc, const sim::SimConfig& config, const sim::PathRecorder& paths,
+               const std::string& png_path) {
+  auto canvas = render::Canvas::ForBounds(render::GeometryBounds(sc.geometry).Padded(0.5), 50.0, 2400);
+  render::DrawGeometry(canvas, sc.geometry);
+  for (std::size_t i = 0; i < paths.people_paths.size(); ++i)
+    canvas.DrawPolyline(paths.people_paths[i], PersonColor(i), 1.5);
+  std::vector<Eigen::Vector2d> robot_path;
+  for (const auto& p : paths.robot_path) robot_path.push_back(p.Translation());
+  canvas.DrawPolyline(robot_path, render::colors::kBlue, 2.0);
+  const sim::ScanFrame& f = paths.best_scan;
+  const Pose2 robot = f.truth.robot_pose;
+  std::vector<Eigen::Vector2d> corners =
+      world::FootprintCorners(robot, config.robot.length_m, config.robot.width_m);
+  canvas.FillPolygon(corners, render::colors::kLightGrey);
+  canvas.DrawPolyline(corners, render::colors::kBlue, 1.5, true);
+  canvas.DrawPose(robot, 0.5, render::colors::kBlue, 2.0);
+  for (std::size_t i = 0; i < f.truth.people.size(); ++i)
+    for (const auto& leg : f.truth.people[i].legs) canvas.DrawCircle(leg.center, leg.radius_m, PersonColor(i), 1.5);
+  std::vector<Eigen::Vector2d> points;
+  std::vector<Rgba> colors;
+  for (std::size_t k = 0; k < f.scan.size(); ++k) {
+    if (!f.scan.IsValid(k)) continue;
+    points.push_back(f.truth.laser_pose.Transform(f.scan.Point(k)));
+    const auto& label = f.labels[k];
+    colors.push_back(label.kind == sim::HitKind::kPerson ? PersonColor(static_cast<std::size_t>(label.person_id - 1))
+                                                          : render::colors::kRed);
+  }
+  canvas.DrawPoints(points, colors, 3.0);
+  canvas.DrawScaleBar(1.0);
+  canvas.SavePng(png_path);
+}
+
+YAML::Node RunYaml(const scenario::Scenario& sc, const sim::SimConfig& config, std::uint64_t seed,
+                   const sim::Simulation& sim, const sim::OutputHash& hash, const sim::ScriptedDriver& driver) {
+  YAML::Node n;
+  n["mwf_version"] = "0.1";
+  YAML::Node s = n["scenario"];
+  s["name"] = sc.name;
+  s["file"] = fs::absolute(sc.file).lexically_normal().string();
+  s["world_file"] = fs::absolute(sc.world_file).lexically_normal().string();
+  s["duration_s"] = sc.duration_s;
+  s["seed"] = seed;
+  s["scenario_seed"] = sc.seed;
+  s["robot"]["type"] = scenario::RobotTypeName(sc.robot.type);
+  s["robot"]["start"].push_back(sc.robot.start.x);
+  s["robot"]["start"].push_back(sc.robot.start.y);
+  s["robot"]["start"].push_back(sc.robot.start.theta);
+  for (const auto& p : sc.people) s["people"].push_back(p.name);
+  n["parameters"] = sim::SimConfigToYaml(config);
+  if (sc.parameters.IsDefined() && !sc.parameters.IsNull()) n["scenario_parameters"] = sc.parameters;
+  YAML::Node o = n["outputs"];
+  o["scans"] = hash.scans();
+  o["odometry"] = hash.odometry();
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "0x%016llx", static_cast<unsigned long long>(hash.value()));
+  o["output_hash"] = std::string(hex);
+  o["robot_contacts_static"] = sim.world().contacts().static_begun;
+  o["robot_contacts_people"] = sim.world().contacts().person_begun;
+  o["route_completed"] = driver.Done();
+  o["odometry_trans_scale"] = sim.odometry().trans_scale();
+  o["odometry_drift_rad_per_m"] = sim.odometry().drift_rad_per_m();
+  return n;
+}
+
+void RunSim(const SimOptions& opt) {
+  const scenario::Scenario sc = scenario::LoadScenario(opt.scenario);
+  const sim::SimConfig config = sim::SimConfigFor(sc);
+  const std::uint64_t seed = opt.seed.value_or(sc.seed);
+  const fs::path out = opt.out.empty() ? fs::path("out") / sc.name / ("seed-" + std::to_string(seed)) : fs::path(opt.out);
+  const fs::path final_dir = fs::absolute(out).lexically_normal();
+  const fs::path tmp = final_dir.parent_path() / ("." + final_dir.filename().string() + ".partial-" + std::to_string(getpid()));
+  fs::create_directories(final_dir.parent_path());
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::Simulation sim(sc, config, seed);
+    sim::ScriptedDriver driver(sc.robot.route, sc.robot.start, config.robot, config.driver);
+    driver.Attach(&sim);
+    sim::BagRecorder bag((tmp / "log.bag").string(), config.laser.mount);
+    const int decimate = config.laser.beam_count() > 1024 ? 2 : 1;
+    sim::CarmenRecorder carmen((tmp / "log.carmen").string(), (tmp / "log_541.carmen").string(), decimate,
+                               config.laser.mount);
+    sim::PathRecorder paths;
+    sim::OutputHash hash;
+    for (sim::SimObserver* o : std::initializer_list<sim::SimObserver*>{&driver, &bag, &carmen, &paths, &hash})
+      sim.AddObserver(o);
+    sim.RunUntil(sc.duration_s);
+    bag.Close();
+    carmen.Close();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    DrawScene(sc, config, paths, (tmp / "scene.png").string());
+    {
+      std::ofstream f(tmp / "run.yaml");
+      YAML::Emitter e;
+      e << RunYaml(sc, config, seed, sim, hash, driver);
+      f << "# mwf sim run: resolved configuration and output summary\n" << e.c_str() << "\n";
+      if (!f) throw std::runtime_error("cannot write " + (tmp / "run.yaml").string());
+    }
+    // Move the finished folder into place (replacing an earlier run of the same name).
+    if (fs::exists(final_dir)) fs::remove_all(final_dir);
+    fs::rename(tmp, final_dir);
+    std::printf("%s: %.1f s simulated in %.2f s (%.0fx real time), %ld scans, %ld odometry, hash 0x%016llx%s\n",
+                final_dir.string().c_str(), sc.duration_s, wall_s, sc.duration_s / wall_s, hash.scans(),
+                hash.odometry(), static_cast<unsigned long long>(hash.value()),
+                driver.Done() ? "" : " (route not completed)");
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+}
+
+const Registrar kSim("sim", [](CLI::App& app) {
+  auto opt = std::make_shared<SimOptions>();
+  auto* c = app.add_subcommand("sim", "Simulate a scenario (scripted robot route) and write a run folder");
+  c->add_option("scenario", opt->scenario, "Scenario file (worlds/scenarios/*.yaml)")->required();
+  c->add_option("--seed", opt->seed, "Random seed (default: the scenario's seed)");
+  c->add_option("--out", opt->out, "Run folder to write (default: out/<scenario>/seed-<seed>)");
+  c->callback([opt] { RunSim(*opt); });
+});
+
+}  // namespace
+}  // namespace mwf::cli

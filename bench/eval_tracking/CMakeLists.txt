@@ -2,6 +2,11 @@ mwf_library(mwf_eval_tracking SOURCES clear_mot.cpp LIBS mwf_tracking Eigen3::Ei
 mwf_test(mwf_eval_tracking_test SOURCES clear_mot_test.cpp LIBS mwf_eval_tracking)
 # Detector + tracker over ROS bags and CLEAR-MOT against a truth topic (hw/ and core/perception).
 if(TARGET mwf_tracking_detect AND TARGET mwf_ros_msgs)
-  mwf_library(mwf_eval_tracking_bag SOURCES bag_run.cpp LIBS mwf_eval_tracking mwf_tracking_detect mwf_ros_msgs)
+  mwf_library(mwf_eval_tracking_bag SOURCES bag_run.cpp bag_outputs.cpp
+              LIBS mwf_eval_tracking mwf_tracking_detect mwf_ros_msgs mwf_render)
   mwf_test(mwf_eval_tracking_bag_test SOURCES bag_run_test.cpp LIBS mwf_eval_tracking_bag)
+endif()
+# `mwf track` and `mwf eval-tracking` (bench/cli/cmd_track.cpp, cmd_eval_tracking.cpp).
+if(TARGET mwf_eval_tracking_bag)
+  mwf_cli_link(mwf_eval_tracking_bag mwf_render)
 endif()

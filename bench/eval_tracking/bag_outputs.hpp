@@ -1,0 +1,25 @@
+// Files written by `mwf track`: the people tracks as CSV and a picture of scans and tracks.
+#pragma once
+
+#include <string>
+
+#include "bench/eval_tracking/bag_run.hpp"
+#include "core/config/yaml_reader.hpp"
+
+namespace mwf::eval_tracking {
+
+// One line per (scan, person): stamp_s,id,x_m,y_m,vx_mps,vy_mps,var_x_m2,var_y_m2,confidence in
+// the tracking frame (odom, or the scan frame without odometry). Throws std::runtime_error naming
+// the path when it cannot be written.
+void WriteTracksCsv(const BagRunResult& run, const std::string& path);
+
+// PNG of every 10th scan (grey) and the last scan (black) in the tracking frame, each person's
+// trajectory in its palette colour with a disc at its last position. Points beyond max_range_m
+// from the sensor are left out so the picture stays local.
+void RenderTracks(const BagRunResult& run, const std::string& path, double max_range_m = 12.0);
+
+// Reads optional `tracker:` and `perception:` mappings of a YAML file into the options
+// (unknown top-level keys rejected, errors name file:line and key).
+void LoadRunConfig(const std::string& yaml_path, BagRunOptions& options);
+
+}  // namespace mwf::eval_tracking

@@ -109,11 +109,30 @@ std::shared_ptr<Tile>& LogOddsGrid::SlotFor(int tx, int ty) {
 void LogOddsGrid::Add(int ix, int iy, float delta) {
   Reserve({ix, iy}, {ix, iy});
   Tile& t = Writable(SlotFor(ix >> kTileBits, iy >> kTileBits));
-  float& v = t.logodds[static_cast<unsigned>(iy & (kTileSize - 1)) * kTileSize + static_cast<unsigned>(ix & (kTileSize - 1))];
+  float& v = t.logodds[static_cast<std::size_t>(TileIndex(ix, iy))];
   v = std::clamp(v + delta, -config_.clamp_logodds, config_.clamp_logodds);
 }
 
+Eigen::Vector2d LogOddsGrid::HitMean(int ix, int iy) const {
+  const Eigen::Vector2d c = CellCenter({ix, iy});
+  const Tile* t = TileOf(ix, iy);
+  if (t == nullptr) return c;
+  const std::size_t i = static_cast<std::size_t>(TileIndex(ix, iy));
+  if (t->hits[i] == 0) return c;
+  const double k = config_.resolution_m / Tile::kMeanScale;
+  return {c.x() + k * t->mean_dx[i], c.y() + k * t->mean_dy[i]};
+}
+
 void LogOddsGrid::InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit) {
+  Ray(from, to, end_is_hit, nullptr);
+}
+
+void LogOddsGrid::InsertBeam(const Eigen::Vector2d& origin, const Eigen::Vector2d& end, bool end_is_hit) {
+  Ray(CellOf(origin), CellOf(end), end_is_hit, end_is_hit ? &end : nullptr);
+}
+
+void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit,
+                      const Eigen::Vector2d* end_point) {
   Reserve(from, to);
   const float miss = config_.miss_logodds, hit = config_.hit_logodds, clamp = config_.clamp_logodds;
   // One-tile cache: within this call no copy of the grid can be made, so a tile made writable
@@ -127,8 +146,7 @@ void LogOddsGrid::InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& 
       cached_tx = tx;
       cached_ty = ty;
     }
-    float& v = cached->logodds[static_cast<unsigned>(iy & (kTileSize - 1)) * kTileSize +
-                               static_cast<unsigned>(ix & (kTileSize - 1))];
+    float& v = cached->logodds[static_cast<std::size_t>(TileIndex(ix, iy))];
     v = std::clamp(v + delta, -clamp, clamp);
   };
   // Bresenham's line algorithm over all octants.
@@ -149,6 +167,17 @@ void LogOddsGrid::InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& 
     }
   }
   update(to.x(), to.y(), end_is_hit ? hit : miss);
+  if (end_point != nullptr) {
+    // Running mean of the end points in the cell, quantised relative to the cell centre.
+    const std::size_t i = static_cast<std::size_t>(TileIndex(to.x(), to.y()));
+    const Eigen::Vector2d off = (*end_point - CellCenter(to)) * (Tile::kMeanScale / config_.resolution_m);
+    const int n = std::min<int>(cached->hits[i] + 1, 65535);
+    cached->hits[i] = static_cast<std::uint16_t>(n);
+    const double mx = cached->mean_dx[i] + (std::clamp(off.x(), -30000.0, 30000.0) - cached->mean_dx[i]) / n;
+    const double my = cached->mean_dy[i] + (std::clamp(off.y(), -30000.0, 30000.0) - cached->mean_dy[i]) / n;
+    cached->mean_dx[i] = static_cast<std::int16_t>(std::lround(mx));
+    cached->mean_dy[i] = static_cast<std::int16_t>(std::lround(my));
+  }
 }
 
 std::size_t LogOddsGrid::TileCount() const {

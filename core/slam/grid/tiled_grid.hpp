@@ -26,6 +26,19 @@ class MapMemoryError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One tile's cells, row-major (index = ly * kTileSize + lx). 0 log-odds = never observed. Each
+// cell also keeps the mean of the beam end points that fell in it (as GMapping's PointAccumulator),
+// as an offset from the cell centre in units of resolution / kMeanScale, and their count.
+struct Tile {
+  static constexpr float kMeanScale = 60000.0f;
+  std::array<float, kTileCells> logodds{};
+  std::array<std::int16_t, kTileCells> mean_dx{}, mean_dy{};
+  std::array<std::uint16_t, kTileCells> hits{};
+};
+constexpr int TileIndex(int ix, int iy) {
+  return ((iy & (kTileSize - 1)) << kTileBits) | (ix & (kTileSize - 1));
+}
+
 // Counts the live tiles of every grid sharing it (unique storage, shared tiles counted once).
 class TileBudget {
  public:
@@ -38,7 +51,7 @@ class TileBudget {
   std::size_t peak_tiles() const { return peak_tiles_; }
   std::size_t live_bytes() const { return live_tiles_ * kTileBytes; }
   std::size_t max_bytes() const { return max_bytes_; }
-  static constexpr std::size_t kTileBytes = sizeof(float) * kTileCells;
+  static constexpr std::size_t kTileBytes = sizeof(Tile);  // bytes of one tile
 
  private:
   std::size_t max_bytes_;
@@ -46,10 +59,6 @@ class TileBudget {
   std::size_t peak_tiles_ = 0;
 };
 
-// One tile's cells, row-major (index = ly * kTileSize + lx). 0 log-odds = never observed.
-struct Tile {
-  std::array<float, kTileCells> logodds{};
-};
 
 struct GridConfig {
   double resolution_m = 0.02;     // cell side
@@ -92,13 +101,25 @@ class LogOddsGrid {
     if (tx >= static_cast<unsigned>(tiles_w_) || ty >= static_cast<unsigned>(tiles_h_)) return 0.0f;
     const Tile* t = tiles_[ty * static_cast<unsigned>(tiles_w_) + tx].get();
     if (t == nullptr) return 0.0f;
-    return t->logodds[static_cast<unsigned>(iy & (kTileSize - 1)) * kTileSize + static_cast<unsigned>(ix & (kTileSize - 1))];
+    return t->logodds[static_cast<std::size_t>(TileIndex(ix, iy))];
   }
+  // The tile holding cell (ix, iy), or nullptr when never written.
+  const Tile* TileOf(int ix, int iy) const {
+    const unsigned tx = static_cast<unsigned>((ix >> kTileBits) - tile_x0_);
+    const unsigned ty = static_cast<unsigned>((iy >> kTileBits) - tile_y0_);
+    if (tx >= static_cast<unsigned>(tiles_w_) || ty >= static_cast<unsigned>(tiles_h_)) return nullptr;
+    return tiles_[ty * static_cast<unsigned>(tiles_w_) + tx].get();
+  }
+  // Mean of the end points recorded in a cell (map frame); the cell centre when it has none.
+  Eigen::Vector2d HitMean(int ix, int iy) const;
   // Adds `delta` to a cell (clamped), growing the grid and cloning a shared tile first.
   void Add(int ix, int iy, float delta);
   // Beam from cell `from` to cell `to` (Bresenham): every cell before `to` gets miss_logodds, `to`
   // gets hit_logodds when end_is_hit, else miss_logodds too.
   void InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit);
+  // Beam from map-frame point `origin` to `end`: InsertRay over their cells, and when end_is_hit the
+  // end point joins its cell's hit mean.
+  void InsertBeam(const Eigen::Vector2d& origin, const Eigen::Vector2d& end, bool end_is_hit);
   // Makes the stored area cover the box [lo, hi] of cells (throws MapMemoryError past max_extent_m).
   void Reserve(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi);
 
@@ -116,6 +137,7 @@ class LogOddsGrid {
   std::shared_ptr<Tile>& SlotFor(int tx, int ty);  // grows; tile coords absolute
   Tile& Writable(std::shared_ptr<Tile>& slot);       // allocates or clones when shared
   std::shared_ptr<Tile> NewTile(const Tile* copy_from);
+  void Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit, const Eigen::Vector2d* end_point);
 
   GridConfig config_;
   double inv_res_;

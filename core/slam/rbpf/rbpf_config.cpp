@@ -81,6 +81,7 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
     if (m.Optional("null_likelihood", c.matcher.null_likelihood))
       m.Expect(c.matcher.null_likelihood <= 0, "null_likelihood", "a number <= 0");
     m.Optional("occupied_logodds", c.matcher.occupied_logodds);
+    m.Optional("free_check", c.matcher.free_check);
     m.Finish();
   }
   {

@@ -17,19 +17,45 @@ ScanMatcher::ScanMatcher(const MatcherConfig& config) : config_(config) {
 
 double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit,
                                    const Eigen::Vector2d& dir) const {
+  using grid::kTileBits;
+  using grid::kTileSize;
   const double res = map.resolution();
   const Eigen::Vector2i c = map.CellOf(hit);
   const Eigen::Vector2i f = map.CellOf(hit - dir * res);  // one cell back towards the sensor
   const int k = config_.kernel_size;
   const float occ = config_.occupied_logodds;
+  const double to_m = res / grid::Tile::kMeanScale;
   double best = -1.0;
+  // Distance from the end point to the mean of the hits in cell (ix, iy) with index i of tile t.
+  auto consider = [&](const grid::Tile& t, std::size_t i, int ix, int iy) {
+    double ex = (ix + 0.5) * res - hit.x(), ey = (iy + 0.5) * res - hit.y();
+    if (t.hits[i] > 0) ex += to_m * t.mean_dx[i], ey += to_m * t.mean_dy[i];
+    const double d2 = ex * ex + ey * ey;
+    if (best < 0 || d2 < best) best = d2;
+  };
+  const int lx = c.x() & (kTileSize - 1), ly = c.y() & (kTileSize - 1);
+  const int fx = f.x() & (kTileSize - 1), fy = f.y() & (kTileSize - 1);
+  auto inside = [k](int l) { return l >= k && l < kTileSize - k; };
+  if ((c.x() >> kTileBits) == (f.x() >> kTileBits) && (c.y() >> kTileBits) == (f.y() >> kTileBits) && inside(lx) &&
+      inside(ly) && inside(fx) && inside(fy)) {
+    // Fast path: both kernels lie in one tile.
+    const grid::Tile* t = map.TileOf(c.x(), c.y());
+    if (t == nullptr) return -1.0;
+    for (int dy = -k; dy <= k; ++dy)
+      for (int dx = -k; dx <= k; ++dx) {
+        const std::size_t i = static_cast<std::size_t>(((ly + dy) << kTileBits) | (lx + dx));
+        if (t->logodds[i] <= occ) continue;
+        if (config_.free_check && t->logodds[static_cast<std::size_t>(((fy + dy) << kTileBits) | (fx + dx))] > occ) continue;
+        consider(*t, i, c.x() + dx, c.y() + dy);
+      }
+    return best;
+  }
   for (int dy = -k; dy <= k; ++dy)
     for (int dx = -k; dx <= k; ++dx) {
-      if (map.LogOdds(c.x() + dx, c.y() + dy) <= occ) continue;
-      if (map.LogOdds(f.x() + dx, f.y() + dy) > occ) continue;
-      const double ex = (c.x() + dx + 0.5) * res - hit.x(), ey = (c.y() + dy + 0.5) * res - hit.y();
-      const double d2 = ex * ex + ey * ey;
-      if (best < 0 || d2 < best) best = d2;
+      const int ix = c.x() + dx, iy = c.y() + dy;
+      if (map.LogOdds(ix, iy) <= occ) continue;
+      if (config_.free_check && map.LogOdds(f.x() + dx, f.y() + dy) > occ) continue;
+      consider(*map.TileOf(ix, iy), static_cast<std::size_t>(grid::TileIndex(ix, iy)), ix, iy);
     }
   return best;
 }

@@ -1,7 +1,8 @@
 // GMapping-style scan matcher (Grisetti, Stachniss, Burgard 2007, §IV; OpenSLAM GMapping's
 // ScanMatcher::score / likelihoodAndScore / optimize): each beam end point is scored by the nearest
 // occupied cell within a (2k+1)² kernel whose cell one step back along the beam is not occupied
-// (so the back side of a wall does not match); the pose is found by hill climbing with step halving.
+// (so the back side of a wall does not match); distances are to the mean of the end points recorded
+// in a cell (GMapping's PointAccumulator). The pose is found by hill climbing with step halving.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,9 @@ struct MatcherConfig {
   double lsigma = 0.075;          // likelihood: -d²/lsigma per beam (GMapping "lsigma")
   double null_likelihood = -0.5;  // per beam with no match, divided by lsigma (GMapping "nullLikelihood")
   float occupied_logodds = 0.0f;  // a cell is occupied when its log-odds is above this
+  // Require the cell one step back along the beam to be unoccupied (GMapping's intent; its code
+  // computes that offset in absolute map coordinates, which in effect disables the check).
+  bool free_check = true;
 };
 
 // End points and unit directions of the beams used for matching, in the laser frame.

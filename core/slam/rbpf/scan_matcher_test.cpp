@@ -25,9 +25,8 @@ MatchBeams BeamsOf(const LaserScan& s) {
 }
 
 void InsertScan(grid::LogOddsGrid& map, const LaserScan& s, const Pose2& laser) {
-  const Eigen::Vector2i from = map.CellOf(laser.Translation());
   for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.IsValid(i)) map.InsertRay(from, map.CellOf(laser.Transform(s.Point(i))), true);
+    if (s.IsValid(i)) map.InsertBeam(laser.Translation(), laser.Transform(s.Point(i)), true);
 }
 
 TEST(ScanMatcher, ScoresOneCellExactly) {
@@ -78,7 +77,7 @@ TEST_P(RoomMatch, RecoversKnownOffset) {
   ScanMatcher m(MatcherConfig{});
   const Pose2 start{truth.x + 0.1, truth.y - 0.05, truth.theta + 0.05};
   const MatchResult r = m.Optimize(map, start, beams);
-  EXPECT_NEAR(r.laser_pose.x, truth.x, res);  // cell-centre scoring: within one cell
+  EXPECT_NEAR(r.laser_pose.x, truth.x, res);  // GMapping score exp(-d²/sigma) is flat within a cell
   EXPECT_NEAR(r.laser_pose.y, truth.y, res);
   EXPECT_NEAR(r.laser_pose.theta, truth.theta, 0.01);
   EXPECT_GT(r.score, m.Score(map, start, beams));

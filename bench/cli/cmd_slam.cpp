@@ -1,0 +1,224 @@
+// `mwf slam LOG [--slam rbpf] [--out DIR] [--noise-seed N]`: offline SLAM on a CARMEN log (FLASER
+// lines; their odometry pose feeds the back end) or a ROS bag (/scan + /odom, odometry interpolated
+// at each scan stamp). Writes DIR/map.pgm + map.yaml, DIR/trajectory.txt (`t x y theta` per scan,
+// the format of shared/tools/ate.py), DIR/trajectory.tum and DIR/metrics.json.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "bench/cli/command.hpp"
+#include "bench/cli/slam_backends.hpp"
+#include "bench/export/map_io.hpp"
+#include "bench/export/trajectory_io.hpp"
+#include "core/config/yaml_reader.hpp"
+#include "core/slam/rbpf/rbpf_config.hpp"
+#include "core/slam/rbpf/rbpf_slam.hpp"
+#include "hw/carmen/carmen_log.hpp"
+#include "hw/ros_msgs/bag_io.hpp"
+
+namespace mwf::cli {
+namespace {
+
+std::map<std::string, SlamBackendFactory>& Backends() {
+  static std::map<std::string, SlamBackendFactory> b;
+  return b;
+}
+
+}  // namespace
+
+SlamBackendRegistrar::SlamBackendRegistrar(std::string name, SlamBackendFactory factory) {
+  Backends().emplace(std::move(name), std::move(factory));
+}
+
+std::vector<std::string> SlamBackendNames() {
+  std::vector<std::string> n;
+  for (const auto& [name, f] : Backends()) n.push_back(name);
+  return n;
+}
+
+std::unique_ptr<slam::Slam> MakeSlamBackend(const std::string& name, const SlamBackendOptions& options) {
+  const auto it = Backends().find(name);
+  if (it == Backends().end()) {
+    std::string known;
+    for (const auto& n : SlamBackendNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown SLAM back end '" + name + "'; known: " + known);
+  }
+  return it->second(options);
+}
+
+namespace {
+
+const SlamBackendRegistrar kRbpf("rbpf", [](const SlamBackendOptions& o) -> std::unique_ptr<slam::Slam> {
+  slam::rbpf::RbpfConfig c;
+  if (!o.config_path.empty()) {
+    const config::Document d = config::LoadFile(o.config_path);
+    config::MapReader r(d.root, d.file);
+    c = slam::rbpf::LoadRbpfConfig(r, c);
+  }
+  if (o.resolution_m) c.grid.resolution_m = *o.resolution_m;
+  if (o.laser_pose_on_base) c.laser_pose_on_base = *o.laser_pose_on_base;
+  c.seed = o.seed;
+  return std::make_unique<slam::rbpf::RbpfSlam>(c);
+});
+
+struct Input {
+  std::vector<LaserScan> scans;
+  std::vector<Odometry> odom;  // one per scan (pose NaN when missing)
+  std::string kind;
+};
+
+Input LoadCarmen(const std::string& path) {
+  const carmen::CarmenLog log = carmen::ReadCarmenLog(path);
+  Input in;
+  in.kind = "carmen";
+  for (const carmen::LaserRecord& r : log.lasers) {
+    in.scans.push_back(r.scan);
+    in.odom.push_back(Odometry{r.scan.stamp_s, r.odom_pose, {}});
+  }
+  return in;
+}
+
+// Odometry at time t by linear interpolation between the bracketing messages (NaN pose if none).
+Odometry OdomAt(const std::vector<Odometry>& odom, double t) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Odometry out{t, Pose2{nan, nan, nan}, {}};
+  const auto hi = std::lower_bound(odom.begin(), odom.end(), t, [](const Odometry& o, double s) { return o.stamp_s < s; });
+  if (hi == odom.end()) return out;
+  if (hi->stamp_s == t || hi == odom.begin()) {
+    if (std::abs(hi->stamp_s - t) < 0.05) out.pose = hi->pose;
+    return out;
+  }
+  const Odometry& a = *(hi - 1);
+  const Odometry& b = *hi;
+  if (b.stamp_s - a.stamp_s > 1.0) return out;  // a gap in odometry: missing
+  const double f = (t - a.stamp_s) / (b.stamp_s - a.stamp_s);
+  const Pose2 d = Between(a.pose, b.pose);
+  out.pose = a.pose * Pose2{f * d.x, f * d.y, f * d.theta};
+  return out;
+}
+
+Input LoadBag(const std::string& path, const std::string& scan_topic, const std::string& odom_topic) {
+  const rosbag::BagReader bag(path);
+  Input in;
+  in.kind = "rosbag";
+  in.scans = ros_msgs::ReadLaserScans(bag, scan_topic);
+  std::vector<Odometry> odom;
+  if (bag.FindConnection(odom_topic) != nullptr) odom = ros_msgs::ReadOdometry(bag, odom_topic);
+  for (const LaserScan& s : in.scans) in.odom.push_back(OdomAt(odom, s.stamp_s));
+  return in;
+}
+
+// Gaussian noise added to the odometry increments (k_t per metre, k_r per radian), seeded.
+void AddOdometryNoise(Input& in, std::uint64_t seed, double k_t, double k_r) {
+  Rng rng(seed, "odometry_noise");
+  Pose2 prev_in, noisy;
+  bool first = true;
+  for (Odometry& o : in.odom) {
+    if (!std::isfinite(o.pose.x)) continue;
+    if (first) {
+      prev_in = noisy = o.pose;
+      first = false;
+      continue;
+    }
+    Pose2 d = Between(prev_in, o.pose);
+    const double len = std::hypot(d.x, d.y);
+    d.x += rng.Normal(0.0, k_t * len);
+    d.y += rng.Normal(0.0, k_t * len);
+    d.theta += rng.Normal(0.0, k_r * std::abs(d.theta) + 0.02 * len);
+    prev_in = o.pose;
+    noisy = noisy * d;
+    o.pose = noisy;
+  }
+}
+
+void WriteMetrics(const std::string& path, const std::string& log, const std::string& backend, const slam::Slam& s,
+                  std::size_t scans, double wall_s, double mean_update_ms, double mean_processed_ms,
+                  std::size_t processed) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot write");
+  f << "{\n  \"log\": \"" << log << "\",\n  \"slam\": \"" << backend << "\",\n  \"input_scans\": " << scans
+    << ",\n  \"wall_s\": " << wall_s << ",\n  \"mean_add_scan_ms\": " << mean_update_ms
+    << ",\n  \"mean_processed_update_ms\": " << mean_processed_ms << ",\n  \"timed_processed_updates\": " << processed;
+  for (const auto& [k, v] : s.Stats().values) f << ",\n  \"" << k << "\": " << v;
+  f << "\n}\n";
+}
+
+void RunSlam(const std::string& log, const std::string& backend, const std::string& out_dir,
+             const SlamBackendOptions& options, std::optional<std::uint64_t> noise_seed, const std::string& scan_topic,
+             const std::string& odom_topic) {
+  const bool is_bag = log.size() > 4 && log.substr(log.size() - 4) == ".bag";
+  Input in = is_bag ? LoadBag(log, scan_topic, odom_topic) : LoadCarmen(log);
+  if (in.scans.empty()) throw std::runtime_error(log + ": no laser scans");
+  if (noise_seed) AddOdometryNoise(in, *noise_seed, 0.05, 0.05);
+  std::unique_ptr<slam::Slam> s = MakeSlamBackend(backend, options);
+  const auto* rbpf = dynamic_cast<const slam::rbpf::RbpfSlam*>(s.get());
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  double processed_s = 0.0;
+  std::size_t processed = 0;
+  for (std::size_t i = 0; i < in.scans.size(); ++i) {
+    const std::size_t before = rbpf ? rbpf->counters().processed : 0;
+    const auto a = Clock::now();
+    s->AddScan(in.scans[i], in.odom[i]);
+    const double dt = std::chrono::duration<double>(Clock::now() - a).count();
+    if (rbpf && rbpf->counters().processed > before) {
+      processed_s += dt;
+      ++processed;
+    }
+  }
+  s->Finish();
+  const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::filesystem::create_directories(out_dir);
+  const std::vector<slam::StampedPose> traj = s->Trajectory();
+  exporter::WritePoseText(traj, out_dir + "/trajectory.txt");
+  exporter::WriteTum(traj, out_dir + "/trajectory.tum");
+  exporter::SaveMap(s->Map(), out_dir + "/map");
+  const double mean_ms = 1e3 * wall_s / static_cast<double>(in.scans.size());
+  const double mean_proc_ms = processed ? 1e3 * processed_s / static_cast<double>(processed) : 0.0;
+  WriteMetrics(out_dir + "/metrics.json", log, backend, *s, in.scans.size(), wall_s, mean_ms, mean_proc_ms, processed);
+  std::printf("%s: %zu scans (%s), %zu poses, wall %.2f s (%.2f ms/scan, %.2f ms per processed update) -> %s\n",
+              s->Name().c_str(), in.scans.size(), in.kind.c_str(), traj.size(), wall_s, mean_ms, mean_proc_ms,
+              out_dir.c_str());
+}
+
+const Registrar kSlam("slam", [](CLI::App& app) {
+  auto* c = app.add_subcommand("slam", "Run SLAM offline on a CARMEN log or a ROS bag (/scan + /odom)");
+  struct Args {
+    std::string log, backend = "rbpf", out = "out/slam", config, scan_topic = "/scan", odom_topic = "/odom";
+    double resolution = 0.0;
+    std::vector<double> laser;
+    std::uint64_t seed = 1;
+    std::optional<std::uint64_t> noise_seed;
+  };
+  auto args = std::make_shared<Args>();
+  c->add_option("LOG", args->log, "CARMEN log (.log / .log.gz) or ROS bag (.bag)")->required()->check(CLI::ExistingFile);
+  c->add_option("--slam", args->backend, "SLAM back end (rbpf, graph when built)");
+  c->add_option("--out", args->out, "output folder");
+  c->add_option("--config", args->config, "back-end YAML config (rbpf: RbpfConfig keys)");
+  c->add_option("--resolution", args->resolution, "map resolution in m (overrides the config)");
+  c->add_option("--laser-pose", args->laser, "laser pose on the base: x y theta")->expected(3);
+  c->add_option("--seed", args->seed, "filter random seed");
+  c->add_option("--noise-seed", args->noise_seed, "add seeded odometry noise (k_t 0.05, k_r 0.05) before SLAM");
+  c->add_option("--scan-topic", args->scan_topic, "bag scan topic");
+  c->add_option("--odom-topic", args->odom_topic, "bag odometry topic");
+  c->callback([args] {
+    SlamBackendOptions o;
+    o.config_path = args->config;
+    if (args->resolution != 0.0) {
+      if (!(args->resolution > 0.0)) throw std::invalid_argument("--resolution must be > 0");
+      o.resolution_m = args->resolution;
+    }
+    if (args->laser.size() == 3) o.laser_pose_on_base = Pose2{args->laser[0], args->laser[1], args->laser[2]};
+    o.seed = args->seed;
+    RunSlam(args->log, args->backend, args->out, o, args->noise_seed, args->scan_topic, args->odom_topic);
+  });
+});
+
+}  // namespace
+}  // namespace mwf::cli

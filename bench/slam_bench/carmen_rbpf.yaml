@@ -1,0 +1,1 @@
+matcher: {kernel_size: 2}

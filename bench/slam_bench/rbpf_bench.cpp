@@ -1,0 +1,102 @@
+// Benchmarks of the rbpf back end: the mean filter update (scan matching of every particle,
+// weighting, resampling, map insertion) with 30 particles at 0.02 m on simulated 1081-beam
+// UTM-30LX scans of a room, and a whole Intel log at 0.05 m when ../shared/data is present.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "bench/slam_bench/carmen_run.hpp"
+#include "core/slam/rbpf/rbpf_slam.hpp"
+#include "core/slam/rbpf/sim_room_testing.hpp"
+
+namespace {
+
+using namespace mwf;
+using namespace mwf::slam;
+
+// Scans along a straight walk through the L-shaped room, 5 cm apart.
+std::vector<std::pair<LaserScan, Pose2>> Walk(int n) {
+  const auto room = rbpf::testing::AsymmetricRoom();
+  std::vector<std::pair<LaserScan, Pose2>> out;
+  for (int i = 0; i < n; ++i) {
+    const Pose2 p{1.5 + 0.05 * i, 1.5 + 0.01 * i, 0.2};
+    LaserScan s = rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0);
+    s.stamp_s = 0.025 * i;
+    out.emplace_back(std::move(s), p);
+  }
+  return out;
+}
+
+// Every scan is a processed update (linear_update 0): the time per AddScan is the filter update.
+void BM_FilterUpdate(benchmark::State& state) {
+  const auto walk = Walk(100);
+  rbpf::RbpfConfig c;
+  c.particles = static_cast<int>(state.range(0));
+  c.grid.resolution_m = 0.02;
+  c.linear_update_m = 0.0;
+  c.angular_update_rad = 0.0;
+  std::size_t i = 0;
+  auto slam = std::make_unique<rbpf::RbpfSlam>(c);
+  for (auto _ : state) {
+    if (i == walk.size()) {
+      state.PauseTiming();
+      slam = std::make_unique<rbpf::RbpfSlam>(c);
+      i = 0;
+      state.ResumeTiming();
+    }
+    slam->AddScan(walk[i].first, Odometry{walk[i].first.stamp_s, walk[i].second, {}});
+    ++i;
+  }
+  state.counters["live_tiles"] = static_cast<double>(slam->LiveTiles());
+}
+BENCHMARK(BM_FilterUpdate)->Arg(30)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(200);
+
+// The same with lskip = 3 (every 4th beam matched), GMapping's knob for dense scanners.
+void BM_FilterUpdateLskip3(benchmark::State& state) {
+  const auto walk = Walk(100);
+  rbpf::RbpfConfig c;
+  c.grid.resolution_m = 0.02;
+  c.linear_update_m = 0.0;
+  c.angular_update_rad = 0.0;
+  c.lskip = 3;
+  std::size_t i = 0;
+  auto slam = std::make_unique<rbpf::RbpfSlam>(c);
+  for (auto _ : state) {
+    if (i == walk.size()) {
+      state.PauseTiming();
+      slam = std::make_unique<rbpf::RbpfSlam>(c);
+      i = 0;
+      state.ResumeTiming();
+    }
+    slam->AddScan(walk[i].first, Odometry{walk[i].first.stamp_s, walk[i].second, {}});
+    ++i;
+  }
+}
+BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
+
+void BM_IntelWholeLog(benchmark::State& state) {
+  const std::string path = MWF_SHARED_DIR "/data/carmen/intel-corrected.log.gz";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError("../shared/data absent");
+    return;
+  }
+  std::string degraded, reference;
+  if (!bench::DegradeWithSharedTool(MWF_SHARED_DIR, path, "/tmp/mwf_slam_bench", degraded, reference)) {
+    state.SkipWithError("python3 or carmen_degrade.py unavailable");
+    return;
+  }
+  const bench::DegradedLog log = bench::LoadDegraded(degraded, reference);
+  rbpf::RbpfConfig c;
+  c.grid.resolution_m = 0.05;
+  c.matcher.kernel_size = 2;  // as bench/slam_bench/carmen_rbpf.yaml
+  for (auto _ : state) {
+    const bench::RunResult r = bench::RunRbpf(log, c);
+    state.counters["ate_m"] = r.ate_m;
+    state.counters["processed"] = static_cast<double>(r.processed);
+  }
+}
+BENCHMARK(BM_IntelWholeLog)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

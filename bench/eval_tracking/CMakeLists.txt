@@ -10,3 +10,8 @@ endif()
 if(TARGET mwf_eval_tracking_bag)
   mwf_cli_link(mwf_eval_tracking_bag mwf_render)
 endif()
+# Scenario: two people crossing in simulation, ids must not swap.
+if(TARGET mwf_tracking_detect AND TARGET mwf_sim)
+  mwf_test(mwf_tracking_scenario_test LABEL scenario SOURCES tracking_scenario_test.cpp
+           LIBS mwf_eval_tracking mwf_tracking_detect mwf_sim)
+endif()

@@ -41,8 +41,8 @@ struct SubmapConfig {
 // Real-time correlative scan matcher (Olson 2009; Hess et al. Sec. IV-B), run before Ceres.
 struct RealTimeMatcherConfig {
   bool enabled = true;
-  double linear_search_window_m = 0.2;
-  double angular_search_window_rad = 0.17;  // ~10 degrees
+  double linear_search_window_m = 0.15;     // per-scan odometry error at 40 Hz is far smaller
+  double angular_search_window_rad = 0.1;   // ~6 degrees
   double translation_delta_cost_weight = 1.0;  // score *= exp(-(w_t·|t| + w_r·|θ|)²)
   double rotation_delta_cost_weight = 1.0;
 };

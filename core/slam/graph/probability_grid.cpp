@@ -65,13 +65,6 @@ UpdateTable ProbabilityGrid::ComputeUpdateTable(double odds) const {
   return table;
 }
 
-void ProbabilityGrid::ApplyUpdate(int ix, int iy, const UpdateTable& table) {
-  const std::size_t i = Index(ix, iy);
-  if (cells_[i] >= kUpdateMarker) return;
-  cells_[i] = table[cells_[i]];
-  updated_.push_back(i);
-}
-
 void ProbabilityGrid::FinishUpdate() {
   for (const std::size_t i : updated_) cells_[i] = static_cast<std::uint16_t>(cells_[i] - kUpdateMarker);
   updated_.clear();

@@ -55,7 +55,12 @@ class ProbabilityGrid {
   // odds/(1+odds)); entries carry kUpdateMarker so a cell is updated at most once per insertion.
   UpdateTable ComputeUpdateTable(double odds) const;
   // Applies `table` to a cell inside the grid unless it was already updated since FinishUpdate().
-  void ApplyUpdate(int ix, int iy, const UpdateTable& table);
+  void ApplyUpdate(int ix, int iy, const UpdateTable& table) {
+    std::uint16_t& cell = cells_[Index(ix, iy)];
+    if (cell >= kUpdateMarker) return;
+    cell = table[cell];
+    updated_.push_back(Index(ix, iy));
+  }
   // Clears the update markers (ends one insertion).
   void FinishUpdate();
 

@@ -36,8 +36,8 @@ bool ShouldClassify(const PerceptionConfig& config, double centre_range_m, doubl
 std::string ModelDirectory() { return MWF_PERCEPTION_MODEL_DIR; }
 
 std::string DefaultModelPath(double angle_increment_rad) {
-  (void)angle_increment_rad;  // one shipped model (real data) serves every resolution so far
-  return ModelDirectory() + "/legs_real.yml.gz";
+  const double deg = std::abs(angle_increment_rad) * 180.0 / M_PI;
+  return ModelDirectory() + (deg <= 0.3 ? "/legs_combined.yml.gz" : "/legs_real.yml.gz");
 }
 
 }  // namespace mwf::perception

@@ -16,6 +16,7 @@ struct PerceptionConfig {
   int min_cluster_points = 3;        // β: clusters with fewer points are dropped
   double min_confidence = 0.3;       // γ: clusters whose forest vote fraction is ≥ this are legs
   // Forest model file; "" = the shipped default for the UTM-30LX at 0.25° (DefaultModelPath()).
+  // Use DefaultModelPath(scan.angle_increment) for other scanners.
   std::string model_path;
   double min_cluster_range_m = 0.0;   // clusters whose centre is nearer than this are not classified (m)
   double max_cluster_range_m = 10.0;  // ... or farther than this (m); leg_tracker's max_detect_distance
@@ -33,8 +34,9 @@ PerceptionConfig LoadPerceptionConfig(config::MapReader& reader);
 
 // Folder holding the shipped models (core/perception/models in the source tree).
 std::string ModelDirectory();
-// The shipped model best suited to a scanner of this angular resolution (rad/beam). Today every
-// resolution gets models/legs_real.yml.gz (trained on leg_tracker's 0.35° real scans).
+// The shipped model best suited to a scanner of this angular resolution (rad/beam): ≤ 0.3°/beam
+// (UTM-30LX at 0.25°, simulated or real) → models/legs_combined.yml.gz (simulation + real data);
+// coarser (leg_tracker's 0.33–0.35° scanners) → models/legs_real.yml.gz (real data only).
 std::string DefaultModelPath(double angle_increment_rad = 0.25 * 3.14159265358979323846 / 180.0);
 
 }  // namespace mwf::perception

@@ -24,9 +24,14 @@ double LocalGrid::Decayed(const Cell& c, double stamp_s) const {
 }
 
 void LocalGrid::Insert(const std::vector<Eigen::Vector2d>& points_in_odom, double stamp_s, double dt_s) {
+  std::uint64_t previous = 0;
+  bool has_previous = false;
   for (const Eigen::Vector2d& p : points_in_odom) {
     std::uint64_t key = 0;
     if (!Key(p, key)) continue;
+    if (has_previous && key == previous) continue;  // neighbouring beams often share a cell
+    previous = key;
+    has_previous = true;
     Cell& c = cells_[key];
     if (c.evidence_s > 0.0 && c.stamp_s == stamp_s) continue;  // already credited this scan
     c.evidence_s = Decayed(c, stamp_s) + dt_s;

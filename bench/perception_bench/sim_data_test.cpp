@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/perception_bench/sim_data.hpp"
+#include "core/perception/leg_detector.hpp"
 #include "core/perception/leg_forest.hpp"
 #include "core/perception/perception_config.hpp"
 
@@ -22,6 +23,10 @@ TEST(LegDetectorSim, DefaultModelFindsSimulatedLegs) {
   LegForest forest;
   forest.Load(DefaultModelPath(runs.front().front().scan.angle_increment));
   const DetectionCounts c = Evaluate(forest, samples, config.min_confidence);
+  const LegDetector detector(config);  // default model; simulated scans have consistent headers
+  for (const auto& s : runs.front()) {
+    for (const auto& d : detector.Detect(s.scan)) EXPECT_TRUE(d.position.allFinite());
+  }
   ASSERT_GT(c.true_pos + c.false_neg, 50);
   // Shipped combined model on held-out sim data: P 0.92, R 0.94 (models/legs_combined.json).
   EXPECT_GE(c.Recall(), 0.85) << c.true_pos << "/" << c.true_pos + c.false_neg;

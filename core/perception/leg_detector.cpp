@@ -1,6 +1,7 @@
 // The leg detector pipeline (paper Section II-A; Leigh et al. 2015): segment → features → forest.
 #include "core/perception/leg_detector.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 namespace mwf::perception {
@@ -14,6 +15,8 @@ LegDetector::LegDetector(const PerceptionConfig& config) : config_(config) {
 
 std::vector<ClassifiedCluster> LegDetector::Classify(const LaserScan& scan) const {
   std::vector<ClassifiedCluster> out;
+  if (scan.ranges.empty()) return out;
+  if (const auto error = CheckScanConsistency(scan)) throw std::invalid_argument("leg detector: bad scan: " + *error);
   if (!directions_.Matches(scan)) directions_ = BeamDirections::For(scan);
   const std::vector<Cluster> clusters =
       SegmentScan(scan, config_.cluster_distance_m, config_.min_cluster_points, directions_);

@@ -33,7 +33,9 @@ class LegDetector {
   explicit LegDetector(const PerceptionConfig& config);
 
   // Every cluster of `scan` (beam order) with its confidence: the tracker uses the non-leg ones for
-  // free space. Empty and all-invalid scans give none; never NaN. Caches the beam directions of the
+  // free space. Empty and all-invalid scans give none; never NaN. Throws std::invalid_argument with
+  // CheckScanConsistency's text when the header disagrees with the ranges (e.g. a NaN or zero
+  // angle_increment, angle fields that give another beam count). Caches the beam directions of the
   // last scan geometry, so one detector must not be used from two threads at once.
   std::vector<ClassifiedCluster> Classify(const LaserScan& scan) const;
   // The leg detections of `scan` (sensor frame), in beam order.

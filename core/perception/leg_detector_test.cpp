@@ -65,6 +65,22 @@ TEST(LegDetectorTest, EmptyAndInvalidScansGiveNoDetections) {
   EXPECT_TRUE(det.Detect(inf).empty());
 }
 
+TEST(LegDetectorTest, InconsistentScanHeadersAreAClearError) {
+  const PerceptionConfig cfg;
+  const LegDetector det(cfg, SyntheticForest(cfg));
+  LaserScan s = RoomScan({{2.0, 0.4}});
+  s.angle_increment = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(det.Detect(s), std::invalid_argument);
+  s = RoomScan({{2.0, 0.4}});
+  s.ranges.resize(500);  // angle fields say 1081 beams
+  try {
+    det.Detect(s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("500"), std::string::npos) << e.what();
+  }
+}
+
 TEST(LegDetectorTest, FindsTwoLegsInARoom) {
   const PerceptionConfig cfg;
   const LegDetector det(cfg, SyntheticForest(cfg));

@@ -169,6 +169,23 @@ TEST(Tracker, TwoPeopleCrossingKeepTheirIds) {
   EXPECT_EQ(ids.size(), 2u);
 }
 
+TEST(Tracker, SameBehaviourAt10Hz) {
+  // leg_tracker's data rate: q scales with the period, so a walker starts a person and a lost leg is
+  // deleted after a similar time (0.4 s at 40 Hz, here 0.3 s = 3 scans) as at 40 Hz.
+  Tracker tr;
+  const double dt = 0.1;
+  int k = 0;
+  for (; k * dt <= 2.0; ++k) tr.Update(Scan(k * dt, Walker({k * dt, 0.0}, {1.0, 0.0}, k * dt)));
+  ASSERT_EQ(tr.People().size(), 1u);
+  ASSERT_EQ(tr.Legs().size(), 2u);
+  int lost_after = 0;
+  for (int j = 1; j <= 10 && !tr.Legs().empty(); ++j, ++k) {
+    tr.Update(Scan(k * dt, {}));
+    lost_after = j;
+  }
+  EXPECT_EQ(lost_after, 3);
+}
+
 TEST(Tracker, TracksLiveInOdometryFrame) {
   // A static leg seen from a robot driving +x: in the scan frame it moves, in odom it stays.
   Tracker tr;

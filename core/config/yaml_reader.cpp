@@ -109,13 +109,18 @@ std::string Where(const std::string& file, const YAML::Node& node, const std::st
   return s.str();
 }
 
+namespace {
+// A missing (zombie) or null node reads as an empty mapping; zombies cannot be assigned to, so the
+// replacement is made before the member is constructed.
+YAML::Node MappingOrEmpty(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  return n;
+}
+}  // namespace
+
 MapReader::MapReader(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
-  if (!node_.IsDefined() || node_.IsNull()) {
-    node_ = YAML::Node(YAML::NodeType::Map);
-  } else if (!node_.IsMap()) {
-    throw ConfigError(Where(file_, node_, path_) + ": expected a mapping of keys, got " + Scalar(node_));
-  }
+    : node_(MappingOrEmpty(node)), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap()) throw ConfigError(Where(file_, node_, path_) + ": expected a mapping of keys, got " + Scalar(node_));
 }
 
 bool MapReader::Has(const std::string& key) const {

@@ -78,6 +78,16 @@ TEST(YamlReader, ExpectAndMissingRequired) {
   EXPECT_NE(ErrorOf([&] { r.Optional("size", u); }).find("non-negative whole number"), std::string::npos);
 }
 
+TEST(YamlReader, MissingChildReadsAsEmptyMapping) {
+  const Document d = LoadString("a: 1\n", "m.yaml");
+  const YAML::Node& root = d.root;
+  MapReader r(root["absent"], d.file, "absent");  // a zombie node
+  double v = 3;
+  EXPECT_FALSE(r.Optional("x", v));
+  EXPECT_FALSE(r.Has("x"));
+  r.Finish();
+}
+
 TEST(YamlReader, MissingFile) {
   EXPECT_EQ(ErrorOf([] { LoadFile("/nonexistent/x.yaml"); }), "/nonexistent/x.yaml: cannot open file");
 }

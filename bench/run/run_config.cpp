@@ -1,0 +1,113 @@
+#include "bench/run/run_config.hpp"
+
+#include <filesystem>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/filter/people_filter.hpp"
+#include "core/follow/follower_config.hpp"
+#include "core/perception/perception_config.hpp"
+#include "core/tracking/tracker_config.hpp"
+
+namespace mwf::run {
+
+bool FaultConfig::Active(const std::vector<Dropout>& d, double t) {
+  for (const Dropout& x : d)
+    if (t >= x.start_s && t < x.end_s) return true;
+  return false;
+}
+
+namespace {
+
+std::vector<Dropout> LoadDropouts(config::MapReader& r, const std::string& key) {
+  std::vector<Dropout> out;
+  const YAML::Node n = r.Node(key, false);
+  if (!n.IsDefined() || n.IsNull()) return out;
+  r.Expect(n.IsSequence(), key, "a list of [start_s, end_s] intervals");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const auto v = config::ConvertNode<std::vector<double>>(n[i], r.file(), r.KeyPath(key) + "[" + std::to_string(i) + "]");
+    if (v.size() != 2 || !(v[0] >= 0.0) || !(v[1] > v[0]))
+      throw config::ConfigError(config::Where(r.file(), n[i], r.KeyPath(key) + "[" + std::to_string(i) + "]") +
+                                ": expected [start_s, end_s] with 0 <= start_s < end_s");
+    out.push_back({v[0], v[1]});
+  }
+  return out;
+}
+
+std::string DefaultOutDir(const ResolvedRun& r) {
+  return "out/" + r.scenario.name + "/" + r.options.slam + "-" + (r.options.filter ? "filtered" : "raw") + "-s" +
+         std::to_string(r.seed);
+}
+
+bool HasLeader(const scenario::Scenario& s) {
+  for (const auto& p : s.people)
+    if (p.role == agents::Role::kLeader) return true;
+  return false;
+}
+
+}  // namespace
+
+ResolvedRun ResolveRun(const RunOptions& options) {
+  ResolvedRun r;
+  r.options = options;
+  if (options.slam != "rbpf" && options.slam != "graph" && options.slam != "none")
+    throw std::invalid_argument("--slam must be rbpf, graph or none, got '" + options.slam + "'");
+  r.scenario = scenario::LoadScenario(options.scenario_path);
+  r.seed = options.seed.value_or(r.scenario.seed);
+  r.sim = sim::SimConfigFor(r.scenario);
+
+  const std::string& file = r.scenario.parameters_file.empty() ? r.scenario.file : r.scenario.parameters_file;
+  config::MapReader params(r.scenario.parameters, file, "parameters");
+  for (const char* k : {"sim", "robot", "laser", "odometry", "driver"}) params.Node(k, false);  // read by LoadSimConfig
+
+  config::MapReader perception = params.Child("perception");
+  r.pipeline.perception = perception::LoadPerceptionConfig(perception);
+  config::MapReader tracker = params.Child("tracker");
+  r.pipeline.tracker = tracking::LoadTrackerConfig(tracker);
+  // The tracker's q is defined per reference period; the laser's period is the scan rate.
+  config::MapReader filt = params.Child("filter");
+  r.pipeline.filter = filter::LoadFilterConfig(filt);
+  r.pipeline.filter_enabled = options.filter;
+  r.pipeline.laser_in_base = r.sim.laser.mount;
+
+  config::MapReader follow = params.Child("follow");
+  // The follower's safety footprint is the robot's.
+  r.follow.safety.footprint_front_m = r.scenario.robot.footprint.length_m / 2.0;
+  r.follow.safety.footprint_half_width_m = r.scenario.robot.footprint.width_m / 2.0;
+  follow::LoadFollowerConfig(follow, r.follow);
+
+  config::MapReader faults = params.Child("faults");
+  r.faults.scan_dropouts = LoadDropouts(faults, "scan_dropouts");
+  r.faults.odom_dropouts = LoadDropouts(faults, "odom_dropouts");
+  faults.Finish();
+
+  const YAML::Node rbpf = params.Node("rbpf", false);
+  const YAML::Node graph = params.Node("graph", false);
+  // (yaml-cpp: a missing key is a "zombie" node that cannot be assigned from.)
+  const YAML::Node& chosen = options.slam == "graph" ? graph : rbpf;
+  if (chosen.IsDefined()) r.slam_parameters = chosen;
+  params.Finish();
+
+  r.follow_enabled = options.drive == Drive::kFollow || (options.drive == Drive::kAuto && HasLeader(r.scenario));
+  if (options.drive == Drive::kFollow && !HasLeader(r.scenario))
+    throw std::invalid_argument(r.scenario.file + ": --drive follow needs a person with role leader");
+  r.out_dir = options.out_dir.empty() ? DefaultOutDir(r) : options.out_dir;
+  return r;
+}
+
+YAML::Node RunToYaml(const ResolvedRun& r) {
+  YAML::Node y;
+  y["scenario"] = std::filesystem::absolute(r.scenario.file).string();
+  y["scenario_name"] = r.scenario.name;
+  y["world"] = std::filesystem::absolute(r.scenario.world_file).string();
+  y["seed"] = r.seed;
+  y["slam"] = r.options.slam;
+  y["filter"] = r.options.filter;
+  y["drive"] = r.follow_enabled ? "follow" : "scripted";
+  if (!r.options.gt_map_yaml.empty()) y["gt_map"] = r.options.gt_map_yaml;
+  y["duration_s"] = r.scenario.duration_s;
+  y["simulator"] = sim::SimConfigToYaml(r.sim);
+  y["parameters"] = r.scenario.parameters ? YAML::Clone(r.scenario.parameters) : YAML::Node(YAML::NodeType::Map);
+  return y;
+}
+
+}  // namespace mwf::run

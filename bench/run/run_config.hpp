@@ -1,0 +1,68 @@
+// Everything one `mwf run` needs, resolved from a scenario file, its `parameters` overrides and the
+// command-line options, validated in one place (file:line:key errors from core/config).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/follow/follower.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "sim/engine/sim_config.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace mwf::run {
+
+enum class Drive { kAuto, kFollow, kScripted };  // auto: follow when the scenario has a leader
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string slam = "rbpf";            // rbpf | graph | none
+  bool filter = true;                   // feed SLAM the filtered scan (else the raw one)
+  std::optional<std::uint64_t> seed;    // overrides the scenario's seed
+  std::string out_dir;                  // "" → out/<scenario>/<slam>-<filter|raw>-s<seed>
+  Drive drive = Drive::kAuto;
+  std::string gt_map_yaml;              // optional no-people map (the paper's ground truth)
+  bool write_bag = true;
+  bool write_images = true;
+};
+
+// A time interval [start_s, end_s) during which a sensor delivers nothing (fault injection:
+// `parameters.faults.scan_dropouts: [[t0, t1], ...]`, likewise odom_dropouts).
+struct Dropout {
+  double start_s = 0.0;
+  double end_s = 0.0;
+};
+
+struct FaultConfig {
+  std::vector<Dropout> scan_dropouts;
+  std::vector<Dropout> odom_dropouts;
+  static bool Active(const std::vector<Dropout>& d, double t_s);
+};
+
+struct ResolvedRun {
+  RunOptions options;
+  scenario::Scenario scenario;
+  std::uint64_t seed = 1;
+  sim::SimConfig sim;
+  pipeline::PipelineConfig pipeline;
+  follow::FollowerConfig follow;
+  FaultConfig faults;
+  YAML::Node slam_parameters;  // the `rbpf:` or `graph:` mapping (may be null)
+  bool follow_enabled = false;
+  std::string out_dir;
+};
+
+// Loads the scenario and resolves every module's configuration. Sections of `parameters`:
+// sim, robot, laser, odometry, driver (the simulator), perception, tracker, filter, follow,
+// rbpf, graph, faults; any other key is an error naming it.
+ResolvedRun ResolveRun(const RunOptions& options);
+
+// The resolved run as YAML (run.yaml): options, seed, scenario file, simulator configuration and
+// the parameter overrides — enough to rerun it exactly.
+YAML::Node RunToYaml(const ResolvedRun& run);
+
+}  // namespace mwf::run

@@ -1,0 +1,184 @@
+#include "bench/run/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "sim/scenario/geometry_query.hpp"
+
+namespace mwf::run {
+
+void Stat::Add(double v) {
+  if (!std::isfinite(v)) return;
+  if (n == 0) min = max = v;
+  min = std::min(min, v);
+  max = std::max(max, v);
+  ++n;
+  sum += v;
+  sum_sq += v * v;
+}
+
+double Stat::Std() const {
+  if (n < 2) return 0.0;
+  const double m = Mean();
+  return std::sqrt(std::max(0.0, sum_sq / static_cast<double>(n) - m * m));
+}
+
+std::string Stat::ToJson() const {
+  char b[200];
+  std::snprintf(b, sizeof b, "{\"mean\": %.6g, \"std\": %.6g, \"min\": %.6g, \"max\": %.6g, \"n\": %zu}", Mean(), Std(),
+                min, max, n);
+  return b;
+}
+
+RunMetrics::RunMetrics(const world::Geometry& geometry, double length_m, double width_m)
+    : geometry_(geometry), length_m_(length_m), width_m_(width_m) {}
+
+namespace {
+
+// Distance from a point to a rectangle footprint (0 inside).
+double FootprintDistance(const Pose2& pose, double length, double width, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d local = pose.Inverse().Transform(p);
+  const double dx = std::max(0.0, std::abs(local.x()) - length / 2.0);
+  const double dy = std::max(0.0, std::abs(local.y()) - width / 2.0);
+  return std::hypot(dx, dy);
+}
+
+const agents::PersonState* Leader(const sim::GroundTruth& t) {
+  for (const auto& p : t.people)
+    if (p.role == agents::Role::kLeader) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+void RunMetrics::OnScan(const sim::ScanFrame& frame, const pipeline::ScanResult& result) {
+  if (!result.used) return;
+  // Filter precision/recall against per-beam labels.
+  std::vector<bool> is_person(frame.labels.size());
+  std::vector<bool> person_seen(frame.truth.people.size() + 1, false);
+  for (std::size_t i = 0; i < frame.labels.size(); ++i) {
+    is_person[i] = frame.labels[i].kind == sim::HitKind::kPerson;
+    const int id = frame.labels[i].person_id;
+    if (is_person[i] && id >= 1 && static_cast<std::size_t>(id) < person_seen.size()) person_seen[id] = true;
+  }
+  filter_ += filter::ScoreFilter(frame.scan, result.filtered.removed, is_person);
+
+  // CLEAR-MOT in the world frame at this scan; a person counts as ground truth when at least one
+  // beam hit them (visible), tracks are moved from the odometry frame by the true robot pose.
+  const Pose2 world_from_odom = frame.truth.robot_pose * result.odom.pose.Inverse();
+  std::vector<eval_tracking::MotObject> truth, hyp;
+  for (const auto& p : frame.truth.people)
+    if (p.id >= 1 && static_cast<std::size_t>(p.id) < person_seen.size() && person_seen[p.id])
+      truth.push_back({p.id, p.position});
+  for (const auto& t : result.people) hyp.push_back({t.id, world_from_odom.Transform(t.position)});
+  mot_.AddFrame(truth, hyp);
+
+  // Motion smoothness and clearances from the truth at scan rate.
+  const sim::GroundTruth& tr = frame.truth;
+  if (prev_truth_) {
+    const double dt = tr.stamp_s - prev_truth_->stamp_s;
+    if (dt > 0) {
+      follow_.path_length_m += (tr.robot_pose.Translation() - prev_truth_->robot_pose.Translation()).norm();
+      const double v = std::hypot(tr.robot_velocity.vx, tr.robot_velocity.vy);
+      follow_.speed_mps.Add(v);
+      follow_.yaw_rate_rps.Add(std::abs(tr.robot_velocity.wz));
+      if (prev_speed_) {
+        const double a = (v - *prev_speed_) / dt;
+        follow_.accel_mps2.Add(std::abs(a));
+        if (prev_accel_) follow_.jerk_mps3.Add(std::abs((a - *prev_accel_) / dt));
+        prev_accel_ = a;
+      }
+      prev_speed_ = v;
+    }
+  }
+  prev_truth_ = tr;
+  for (const auto& p : tr.people)
+    for (const auto& leg : p.legs)
+      follow_.min_clearance_people_m = std::min(
+          follow_.min_clearance_people_m, FootprintDistance(tr.robot_pose, length_m_, width_m_, leg.center) - leg.radius_m);
+  follow_.min_clearance_walls_m =
+      std::min(follow_.min_clearance_walls_m, world::FootprintCollision(geometry_, tr.robot_pose, length_m_, width_m_).distance_m);
+}
+
+void RunMetrics::OnFollow(double now_s, const follow::FollowerOutput& out, const pipeline::ScanResult* last_scan,
+                          const sim::GroundTruth& truth) {
+  const double dt = last_follow_s_ ? now_s - *last_follow_s_ : 0.0;
+  last_follow_s_ = now_s;
+  if (!out.event.empty()) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f s: ", now_s);
+    follow_.events.push_back(b + out.event);
+  }
+  const agents::PersonState* leader = Leader(truth);
+  if (out.state == follow::FollowState::kFollowing) {
+    follow_.time_following_s += dt;
+    if (leader) follow_.target_distance_m.Add((leader->position - truth.robot_pose.Translation()).norm());
+  } else if (out.target_id) {
+    follow_.time_target_lost_s += dt;
+  }
+  // Which person is the followed track? The truth person nearest to it (within 0.75 m).
+  if (out.target_id && last_scan && last_scan->used && leader) {
+    const Pose2 world_from_odom = truth.robot_pose * last_scan->odom.pose.Inverse();
+    for (const auto& t : last_scan->people) {
+      if (t.id != *out.target_id) continue;
+      const Eigen::Vector2d p = world_from_odom.Transform(t.position);
+      const agents::PersonState* nearest = nullptr;
+      double best = 0.75;
+      for (const auto& q : truth.people) {
+        const double d = (q.position - p).norm();
+        if (d < best) {
+          best = d;
+          nearest = &q;
+        }
+      }
+      if (nearest) {
+        const bool is_leader = nearest->role == agents::Role::kLeader;
+        if (!is_leader && followed_is_leader_) ++follow_.wrong_person_switches;
+        followed_is_leader_ = is_leader;
+      }
+    }
+  }
+}
+
+void RunMetrics::Finish(const sim::GroundTruth& truth, bool route_completed, int reacquisitions) {
+  follow_.reacquisitions = reacquisitions;
+  follow_.collisions_static = truth.contacts.static_begun;
+  follow_.collisions_people = truth.contacts.person_begun;
+  follow_.route_completed = route_completed;
+}
+
+std::string RunMetrics::FilterJson() const {
+  std::ostringstream s;
+  s << "{\"precision\": " << filter_.Precision() << ", \"recall\": " << filter_.Recall()
+    << ", \"true_positives\": " << filter_.true_positives << ", \"false_positives\": " << filter_.false_positives
+    << ", \"false_negatives\": " << filter_.false_negatives << ", \"true_negatives\": " << filter_.true_negatives << "}";
+  return s.str();
+}
+
+std::string RunMetrics::TrackingJson() const { return mot_.Result().ToJson(); }
+
+std::string RunMetrics::FollowJson(bool follow_enabled) const {
+  const FollowMetrics& f = follow_;
+  std::ostringstream s;
+  s << "{\"follower\": " << (follow_enabled ? "true" : "false") << ", \"target_distance_m\": " << f.target_distance_m.ToJson()
+    << ", \"time_following_s\": " << f.time_following_s << ", \"time_target_lost_s\": " << f.time_target_lost_s
+    << ", \"reacquisitions\": " << f.reacquisitions << ", \"wrong_person_switches\": " << f.wrong_person_switches
+    << ", \"path_length_m\": " << f.path_length_m << ", \"speed_mps\": " << f.speed_mps.ToJson()
+    << ", \"accel_mps2\": " << f.accel_mps2.ToJson() << ", \"jerk_mps3\": " << f.jerk_mps3.ToJson()
+    << ", \"yaw_rate_rps\": " << f.yaw_rate_rps.ToJson() << ", \"min_clearance_people_m\": " << f.min_clearance_people_m
+    << ", \"min_clearance_walls_m\": " << f.min_clearance_walls_m << ", \"collisions_static\": " << f.collisions_static
+    << ", \"collisions_people\": " << f.collisions_people << ", \"route_completed\": " << (f.route_completed ? "true" : "false")
+    << ", \"events\": [";
+  for (std::size_t i = 0; i < f.events.size(); ++i) {
+    std::string e = f.events[i];
+    std::string esc;
+    for (char c : e) esc += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    s << (i ? ", " : "") << "\"" << esc << "\"";
+  }
+  s << "]}";
+  return s.str();
+}
+
+}  // namespace mwf::run

@@ -1,0 +1,131 @@
+#include "bench/run/run_outputs.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bench/eval/adnn.hpp"
+#include "bench/eval/geometry_map.hpp"
+#include "bench/eval/trajectory_error.hpp"
+#include "bench/export/map_io.hpp"
+#include "bench/export/trajectory_io.hpp"
+#include "bench/render/image.hpp"
+#include "bench/render/overlay.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mwf::run {
+
+std::string BeginRunFolder(const std::string& out_dir) {
+  const std::string partial = out_dir + ".partial";
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  return partial;
+}
+
+namespace {
+
+std::string StatsJson(const slam::SlamStats& s) {
+  std::ostringstream o;
+  o << "{";
+  for (std::size_t i = 0; i < s.values.size(); ++i) o << (i ? ", " : "") << "\"" << s.values[i].first << "\": " << s.values[i].second;
+  o << "}";
+  return o.str();
+}
+
+std::string PipelineJson(const pipeline::PipelineStats& p, const tracking::TrackerStats& t) {
+  std::ostringstream o;
+  o << "{\"scans\": " << p.scans << ", \"skipped_inconsistent\": " << p.skipped_inconsistent
+    << ", \"skipped_no_odometry\": " << p.skipped_no_odometry << ", \"skipped_time\": " << p.skipped_time
+    << ", \"beams_removed\": " << p.beams_removed << ", \"tracker_resets\": " << t.resets
+    << ", \"people_started\": " << t.people_started << "}";
+  return o.str();
+}
+
+}  // namespace
+
+RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, const std::string& partial) {
+  RunSummary sum;
+  const std::string dir = partial + "/";
+  {
+    YAML::Emitter e;
+    e << RunToYaml(run);
+    std::ofstream(dir + "run.yaml") << "# mwf run: resolved configuration (rerun: mwf run SCENARIO with these options)\n"
+                                    << e.c_str() << "\n";
+  }
+  std::ostringstream m;
+  m << "{\n  \"scenario\": \"" << run.scenario.name << "\", \"seed\": " << run.seed << ", \"slam\": \"" << run.options.slam
+    << "\", \"filter\": " << (run.options.filter ? "true" : "false") << ", \"drive\": \""
+    << (run.follow_enabled ? "follow" : "scripted") << "\",\n  \"termination\": \"" << result.termination << "\",\n";
+
+  slam::Slam* slam = result.pipeline->slam();
+  if (slam) {
+    const OccupancyGrid est = slam->Map();
+    exporter::SaveMap(est, dir + "map");
+    exporter::SaveOctomap(est, dir + "map.bt");
+    const auto traj = slam->Trajectory();
+    exporter::WriteTum(traj, dir + "trajectory.tum");
+    exporter::WriteTum(result.truth_in_map, dir + "trajectory_truth.tum");
+
+    // ADNN against the exact geometry map (world frame) and, when given, the no-people run's map.
+    const OccupancyGrid exact = eval::RasterizeGeometry(run.scenario.geometry, est.resolution_m);
+    // The SLAM map frame is the odometry frame, which starts at the robot's true start pose: that
+    // pose is the natural ICP start besides PCA's guesses (near-square rooms have ambiguous axes).
+    eval::AdnnConfig ac;
+    ac.extra_starts = {result.start_in_world};
+    const eval::AdnnResult a = eval::ComputeAdnn(exact, est, ac);
+    sum.adnn_exact_cm = a.gt_to_est_m * 100.0;
+    sum.adnn_exact_rev_cm = a.est_to_gt_m * 100.0;
+    m << "  \"adnn_exact\": " << eval::AdnnToJson(a) << ",\n";
+    const OccupancyGrid* overlay_gt = &exact;
+    Pose2 overlay_tf = a.est_to_gt;
+    OccupancyGrid gt_map;
+    if (!run.options.gt_map_yaml.empty()) {
+      gt_map = exporter::LoadMap(run.options.gt_map_yaml);
+      const eval::AdnnResult g = eval::ComputeAdnn(gt_map, est);
+      sum.adnn_gt_cm = g.gt_to_est_m * 100.0;
+      sum.adnn_gt_rev_cm = g.est_to_gt_m * 100.0;
+      m << "  \"adnn_no_people\": " << eval::AdnnToJson(g) << ", \"gt_map\": \"" << run.options.gt_map_yaml << "\",\n";
+      overlay_gt = &gt_map;
+      overlay_tf = g.est_to_gt;
+    }
+    // Trajectory error against the truth (both in the map frame).
+    if (traj.size() >= 2) {
+      eval::TrajectoryErrorConfig tc;
+      tc.max_dt_s = 1e-3;
+      const eval::TrajectoryError te = eval::ComputeTrajectoryError(result.truth_in_map, traj, tc);
+      sum.ate_rmse_m = te.ate_rmse_m;
+      m << "  \"trajectory\": " << eval::TrajectoryErrorToJson(te) << ",\n";
+    }
+    m << "  \"slam_stats\": " << StatsJson(slam->Stats()) << ",\n";
+    if (run.options.write_images) {
+      std::vector<Pose2> path;
+      for (const auto& p : traj) path.push_back(p.pose);
+      render::OverlayOptions oo;
+      oo.est_to_gt = overlay_tf;
+      render::WritePng(render::RenderOverlay(*overlay_gt, est, path, oo), dir + "overlay.png");
+    }
+  }
+  const RunMetrics& rm = *result.metrics;
+  sum.filter_precision = rm.filter_score().Precision();
+  sum.filter_recall = rm.filter_score().Recall();
+  sum.mota = rm.mot().Mota();
+  sum.follow_distance_mean_m = rm.follow().target_distance_m.Mean();
+  sum.follow_distance_std_m = rm.follow().target_distance_m.Std();
+  sum.real_time_factor = result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0;
+  m << "  \"filter\": " << rm.FilterJson() << ",\n  \"tracking\": " << rm.TrackingJson() << ",\n  \"following\": "
+    << rm.FollowJson(run.follow_enabled) << ",\n  \"pipeline\": "
+    << PipelineJson(result.pipeline->stats(), result.pipeline->tracker().Stats()) << ",\n  \"timing\": {\"sim_time_s\": "
+    << result.sim_time_s << ", \"wall_time_s\": " << result.wall_time_s << ", \"real_time_factor\": " << sum.real_time_factor
+    << ", \"slam_finish_s\": " << result.slam_finish_s << "}\n}\n";
+  std::ofstream(dir + "metrics.json") << m.str();
+
+  // Into place: replace an earlier result only now that everything is written.
+  std::error_code ec;
+  fs::remove_all(run.out_dir, ec);
+  fs::create_directories(fs::path(run.out_dir).parent_path().empty() ? fs::path(".") : fs::path(run.out_dir).parent_path());
+  fs::rename(partial, run.out_dir);
+  return sum;
+}
+
+}  // namespace mwf::run

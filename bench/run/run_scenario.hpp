@@ -1,0 +1,44 @@
+// One simulated mapping-while-following run (paper Fig. 2 in closed loop): the simulator feeds the
+// core pipeline (detector → tracker → people filter → SLAM); the follower (or, in the no-people
+// ground-truth runs, the scripted driver) commands the robot; ground truth goes to the metrics only.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/run/run_config.hpp"
+#include "bench/run/run_metrics.hpp"
+#include "core/slam/slam.hpp"
+#include "core/types/occupancy_grid.hpp"
+
+namespace mwf::run {
+
+// Optional consumers of a run: simulator observers (bag, paths) added after the closed loop, and
+// a hook that sees what the pipeline made of each scan (e.g. to record /scan_filtered, /people).
+struct RunHooks {
+  std::vector<sim::SimObserver*> observers;
+  std::function<void(const sim::ScanFrame&, const pipeline::ScanResult&)> on_scan;
+};
+
+struct RunResult {
+  std::unique_ptr<RunMetrics> metrics;
+  std::unique_ptr<pipeline::Pipeline> pipeline;  // holds the SLAM back end (map, trajectory)
+  std::vector<slam::StampedPose> truth_in_map;   // true base poses in the SLAM map frame (start = origin)
+  Pose2 start_in_world;                          // the SLAM map frame in the world
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;                      // measured by the caller's clock hook
+  double slam_finish_s = 0.0;
+  bool route_completed = false;
+  std::string termination;                       // why the run ended
+};
+
+// The SLAM back end the run's options and parameters ask for (nullptr for "none").
+std::unique_ptr<slam::Slam> MakeRunSlam(const ResolvedRun& run);
+
+// Runs the scenario to its duration (or until the route is done and the robot has stopped).
+// `clock_s` returns wall-clock seconds for timings (the run's results never depend on it).
+RunResult RunScenario(const ResolvedRun& run, const RunHooks& hooks, const std::function<double()>& clock_s);
+
+}  // namespace mwf::run

@@ -1,0 +1,64 @@
+#include "core/pipeline/pipeline.hpp"
+
+namespace mwf::pipeline {
+
+Pipeline::Pipeline(const PipelineConfig& config, perception::LegDetector detector, std::unique_ptr<slam::Slam> slam)
+    : config_(config),
+      detector_(std::move(detector)),
+      tracker_(config.tracker),
+      slam_(std::move(slam)),
+      odom_(2.0, config.max_odom_extrapolation_s) {}
+
+ScanResult Pipeline::AddScan(const LaserScan& scan) {
+  ScanResult r;
+  ++stats_.scans;
+  if (CheckScanConsistency(scan)) {
+    ++stats_.skipped_inconsistent;
+    r.skip_reason = "inconsistent scan header";
+    return r;
+  }
+  if (last_scan_stamp_ && !(scan.stamp_s > *last_scan_stamp_)) {
+    ++stats_.skipped_time;
+    r.skip_reason = "scan stamp not after the previous one";
+    return r;
+  }
+  const std::optional<Odometry> odom = odom_.At(scan.stamp_s);
+  if (!odom) {
+    ++stats_.skipped_no_odometry;
+    r.skip_reason = "no odometry at the scan's stamp";
+    return r;
+  }
+  last_scan_stamp_ = scan.stamp_s;
+  r.used = true;
+  r.odom = *odom;
+  r.scan_in_odom = odom->pose * config_.laser_in_base;
+
+  // Perception (II-A): clusters with forest confidences; legs are those at or above γ.
+  r.clusters = detector_.Classify(scan);
+  tracking::TrackerInput in;
+  in.stamp_s = scan.stamp_s;
+  in.scan_in_odom = r.scan_in_odom;
+  for (const auto& c : r.clusters) {
+    if (c.is_leg) {
+      in.legs.push_back({c.centre, c.confidence});
+    } else {
+      for (int i = c.first_beam; i <= c.last_beam; ++i)
+        if (scan.IsValid(static_cast<std::size_t>(i))) in.static_points.push_back(scan.Point(static_cast<std::size_t>(i)));
+    }
+  }
+  // Tracking (II-A) in the odometry frame.
+  tracker_.Update(in);
+  r.people = tracker_.People();
+
+  // People filter (II-B), then SLAM. The filter always runs (its removals are measured either
+  // way); with filtering off SLAM gets the raw scan.
+  std::vector<Eigen::Vector2d> legs_odom;
+  for (const auto& leg : tracker_.Legs()) legs_odom.push_back(leg.filter.position());
+  r.filtered = filter::FilterScan(scan, config_.filter, r.people, legs_odom, r.scan_in_odom);
+  for (bool b : r.filtered.removed) stats_.beams_removed += b ? 1 : 0;
+  const LaserScan& to_slam = config_.filter_enabled ? r.filtered.scan : scan;
+  if (slam_) slam_->AddScan(to_slam, r.odom);
+  return r;
+}
+
+}  // namespace mwf::pipeline

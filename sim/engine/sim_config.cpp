@@ -62,17 +62,17 @@ SimConfig LoadSimConfig(const YAML::Node& parameters, const std::string& file, S
     auto r = params.Child("driver");
     c.driver = LoadDriverConfig(r, c.driver);
   }
-  const auto where = [&](const char* key) { return file + ": parameters." + key; };
-  try {
-    TicksPerPeriod(c.physics_rate_hz, c.laser.rate_hz, "laser.rate_hz");
-  } catch (const config::ConfigError& e) {
-    throw config::ConfigError(where("laser.rate_hz") + ": " + e.what());
-  }
-  try {
-    TicksPerPeriod(c.physics_rate_hz, c.odometry.rate_hz, "odometry.rate_hz");
-  } catch (const config::ConfigError& e) {
-    throw config::ConfigError(where("odometry.rate_hz") + ": " + e.what());
-  }
+  // Sensor periods must be whole physics steps; the message points at the sensor's rate key.
+  const auto check_rate = [&](const char* section, double rate_hz) {
+    const double ticks = c.physics_rate_hz / rate_hz;
+    if (std::abs(ticks - std::round(ticks)) <= 1e-9 && std::round(ticks) >= 1.0) return;
+    auto r = params.Child(section);
+    r.Fail("rate_hz", "expected a rate dividing sim.physics_rate_hz (" + std::to_string(c.physics_rate_hz) +
+                                                  " Hz) into whole steps, e.g. 10, 20, 25, 40, 50 Hz at 200 Hz; got " +
+                                                  std::to_string(rate_hz) + " Hz");
+  };
+  check_rate("laser", c.laser.rate_hz);
+  check_rate("odometry", c.odometry.rate_hz);
   return c;
 }
 

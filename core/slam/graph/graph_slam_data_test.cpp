@@ -47,8 +47,8 @@ TEST(GraphSlamData, IntelFirstScansAteBound) {
   config.real_time_matcher.angular_search_window_rad = 0.2;
   config.ceres_matcher.translation_weight = 1.0;
   config.ceres_matcher.rotation_weight = 1.0;
-  config.optimization.loop_translation_weight = 100.0;
-  config.optimization.loop_rotation_weight = 200.0;
+  config.optimization.loop_translation_weight = 500.0;
+  config.optimization.loop_rotation_weight = 1000.0;
   GraphSlam slam(config);
   for (std::size_t i = 0; i < scans.size(); ++i) {
     if (i > 0) {
@@ -68,7 +68,7 @@ TEST(GraphSlamData, IntelFirstScansAteBound) {
   ASSERT_EQ(est.size(), ref.size());
   const double odom_ate = testing::AlignedAte(ref, odom), slam_ate = testing::AlignedAte(ref, est);
   std::cout << "intel first " << kScans << " scans: odometry ATE " << odom_ate << " m, graph SLAM ATE " << slam_ate << " m\n";
-  // Measured 0.776 m (odometry 2.110 m) when written; the bound leaves room for platform noise.
+  // Measured 0.714 m (odometry 2.110 m) when written; the bound leaves room for platform noise.
   EXPECT_LT(slam_ate, 1.0);
   EXPECT_LT(slam_ate, 0.5 * odom_ate);
 }

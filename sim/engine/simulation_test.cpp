@@ -123,6 +123,23 @@ TEST(Simulation, WallStopsTheRobotAndCountsTheContact) {
   EXPECT_GE(sim.world().contacts().static_begun, 1);
 }
 
+TEST(Simulation, StandingPersonStopsTheRobot) {
+  agents::PersonSpec still;
+  still.name = "still";
+  still.start = {3, 0, M_PI};  // no route: stands, legs at (3, ±0.1)
+  still.yield_distance_m = 0.0;
+  Simulation sim(Room(), {still}, {0, 0, 0}, SimConfig{}, 1);
+  Forward fwd(&sim);
+  sim.AddObserver(&fwd);
+  sim.RunUntil(6.0);
+  const double front = sim.robot().pose().x + sim.config().robot.length_m / 2;
+  const double leg_back = sim.people()[0].legs[0].center.x() - sim.people()[0].legs[0].radius_m;
+  EXPECT_LT(front, leg_back + 0.02);
+  EXPECT_GT(front, leg_back - 0.1);
+  EXPECT_GE(sim.world().contacts().person_begun, 1);
+  EXPECT_EQ(sim.world().contacts().static_begun, 0);
+}
+
 TEST(Simulation, CommandTimeoutStopsTheRobot) {
   Simulation sim(Room(), {}, {0, 0, 0}, SimConfig{}, 1);
   for (int i = 0; i < 200; ++i) {  // 1 s of commands at 200 Hz

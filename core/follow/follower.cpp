@@ -72,8 +72,8 @@ FollowerOutput Follower::Update(const FollowerInput& in) {
     desired.wz = angular_pid_.Update(out.target_bearing_rad, -out.target_bearing_rad, dt);
     if (out.target_distance_m < c_.min_clearance_to_target_m) desired.vx = 0.0;
   } else if (selector_.state() == TargetState::kLost) {
-    // Drive toward where the target was last seen (reveals it after a corner), then wait there.
-    const Eigen::Vector2d rel = odom_to_base.Transform(selector_.LastSeenPosition());
+    // Drive toward where the target should be (reveals it after a corner), then wait there.
+    const Eigen::Vector2d rel = odom_to_base.Transform(selector_.PredictedPosition(in.now_s));
     const double bearing = std::atan2(rel.y(), rel.x());
     const bool in_time = selector_.LostForS(in.now_s) <= c_.target.reacquire_timeout_s;
     if (in_time && rel.norm() > c_.follow_distance_m * 0.5) {

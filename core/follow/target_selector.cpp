@@ -1,6 +1,7 @@
 #include "core/follow/target_selector.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
 #include <sstream>
 
@@ -69,17 +70,21 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
     }
   if (state_ == TargetState::kTracking) {
     state_ = TargetState::kLost;
+    max_id_at_loss_ = id_ ? *id_ : 0;
+    for (const PersonTrack& p : people) max_id_at_loss_ = std::max(max_id_at_loss_, p.id);
     ev << "target " << (id_ ? *id_ : 0) << " lost at (" << last_pos_.x() << ", " << last_pos_.y() << ")";
     event_ = ev.str();
   }
   // Lost: only a person close to where the target should be may take its place. Within the time
   // limit the gate is centred on the prediction; after it, on the last-seen position.
-  const bool in_time = now_s - last_seen_s_ <= c_.reacquire_timeout_s;
+  const double lost_s = now_s - last_seen_s_;
+  const bool in_time = lost_s <= c_.reacquire_timeout_s;
   const Eigen::Vector2d centre = in_time ? PredictedPosition(now_s) : last_pos_;
   const PersonTrack* best = nullptr;
-  double best_d = c_.reacquire_gate_m;
+  double best_d = c_.reacquire_gate_m + c_.reacquire_gate_growth_mps * std::min(lost_s, c_.reacquire_timeout_s);
   for (const PersonTrack& p : people) {
-    // A new track that appeared near the prediction, never one already established elsewhere.
+    // A new track that appeared near the prediction, never one established before the loss.
+    if (p.id <= max_id_at_loss_) continue;
     const double d = (p.position - centre).norm();
     if (d <= best_d) {
       best_d = d;

@@ -1,7 +1,8 @@
 // Choosing and keeping the person to follow (paper II-C: "a detected person closest to the robot is
 // selected"). The target is kept by track id through occlusions and crossings; when its track is
 // lost only a person near the target's predicted position, within a gate and a time limit, may
-// take its place. All positions are in the tracking (odometry) frame.
+// take its place; it must be a track that started after the loss (a person tracked all along, e.g.
+// a bystander, is never taken for the lost target). All positions are in the tracking (odometry) frame.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,10 +24,11 @@ struct TargetSelectorConfig {
   double front_half_angle_rad = 1.0472;  // 60°: "in front" for kClosestInFront
   Eigen::Vector2d given_position = Eigen::Vector2d::Zero();  // kGivenPosition, odometry frame
   double given_radius_m = 1.0;           // kGivenPosition: accept the closest person within this
-  double reacquire_gate_m = 0.8;         // a candidate must be this close to the predicted position
-  double reacquire_timeout_s = 4.0;      // after this, the prediction stops growing: wait at last-seen
+  double reacquire_gate_m = 0.8;         // a candidate must be this close to the predicted position...
+  double reacquire_gate_growth_mps = 0.3;  // ...a gate that widens this much per second lost
+  double reacquire_timeout_s = 4.0;      // after this, the gate stops growing and centres on last-seen
   double prediction_speed_cap_mps = 1.5; // the predicted position uses at most this speed
-  double prediction_horizon_s = 1.5;     // and extrapolates at most this long
+  double prediction_horizon_s = 3.0;     // and extrapolates at most this long
 };
 
 enum class TargetState { kNone, kTracking, kLost };
@@ -61,6 +63,7 @@ class TargetSelector {
   double last_seen_s_ = 0.0;
   int reacquisitions_ = 0;
   std::string event_;
+  std::uint32_t max_id_at_loss_ = 0;  // only tracks started after the loss may take the target's place
 };
 
 }  // namespace mwf::follow

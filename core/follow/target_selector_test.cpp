@@ -45,7 +45,7 @@ TEST(TargetSelector, KeepsIdEvenWhenAnotherPersonIsCloser) {
 TEST(TargetSelector, ReacquiresOnlyNearPrediction) {
   TargetSelector s;
   s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});  // walking +x at 1 m/s
-  EXPECT_FALSE(s.Update(0.5, Pose2{}, {P(9, 1.0, 1.5)}));  // bystander far from prediction (2.5, 0)
+  EXPECT_FALSE(s.Update(0.5, Pose2{}, {P(9, 1.0, 1.5)}));  // far from the prediction (2.5, 0)
   EXPECT_EQ(s.state(), TargetState::kLost);
   EXPECT_NEAR(s.PredictedPosition(1.0).x(), 3.0, 1e-12);
   const auto t = s.Update(1.0, Pose2{}, {P(9, 1.0, 1.5), P(12, 3.2, 0.1)});  // new track near (3, 0)
@@ -55,6 +55,15 @@ TEST(TargetSelector, ReacquiresOnlyNearPrediction) {
   EXPECT_NE(s.event().find("re-acquired"), std::string::npos);
 }
 
+TEST(TargetSelector, NeverTakesAPersonTrackedBeforeTheLoss) {
+  TargetSelector s;
+  s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0), P(5, 4.0, 0.5)});  // target and a bystander
+  EXPECT_FALSE(s.Update(0.1, Pose2{}, {P(5, 4.0, 0.5)}));
+  // The bystander stands right at the prediction, but it was tracked before: not taken.
+  EXPECT_FALSE(s.Update(2.0, Pose2{}, {P(5, 4.0, 0.0)}));
+  EXPECT_EQ(s.Update(2.1, Pose2{}, {P(5, 4.0, 0.0), P(6, 4.2, 0.1)})->id, 6u);
+}
+
 TEST(TargetSelector, AfterTimeoutOnlyNearLastSeen) {
   TargetSelectorConfig c;
   c.reacquire_timeout_s = 2.0;
@@ -62,7 +71,7 @@ TEST(TargetSelector, AfterTimeoutOnlyNearLastSeen) {
   s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});
   s.Update(0.1, Pose2{}, {});
   // Past the time limit a person at the old prediction is not taken; one at the last-seen spot is.
-  EXPECT_FALSE(s.Update(5.0, Pose2{}, {P(4, 3.5, 0.0)}));
+  EXPECT_FALSE(s.Update(5.0, Pose2{}, {P(4, 5.5, 0.0)}));
   EXPECT_EQ(s.Update(5.1, Pose2{}, {P(5, 2.1, 0.1)})->id, 5u);
 }
 

@@ -7,7 +7,11 @@
 
 #include "bench/cli/command.hpp"
 #include "bench/run/run_outputs.hpp"
+#include "hw/ros_msgs/bag_io.hpp"
+#include "hw/ros_msgs/conversions.hpp"
+#include "hw/ros_msgs/topics.hpp"
 #include "sim/record/recorders.hpp"
+#include "sim/record/scene_picture.hpp"
 
 namespace {
 
@@ -37,9 +41,28 @@ void Run(RunArgs& a, CLI::App* c) {
 
   mwf::run::RunHooks hooks;
   std::unique_ptr<mwf::sim::BagRecorder> bag;
+  mwf::sim::PathRecorder paths;
+  hooks.observers.push_back(&paths);
   if (run.options.write_bag) {
     bag = std::make_unique<mwf::sim::BagRecorder>(partial + "/log.bag", run.sim.laser.mount);
     hooks.observers.push_back(bag.get());
+    // What the robot made of each scan: the filtered scan, tracked people and detected legs.
+    hooks.on_scan = [&bag](const mwf::sim::ScanFrame& frame, const mwf::pipeline::ScanResult& r) {
+      namespace rm = mwf::ros_msgs;
+      if (!r.used) return;
+      rm::WriteLaserScan(bag->writer(), rm::kScanFilteredTopic, r.filtered.scan);
+      const rm::Time t = rm::Time::FromSec(frame.scan.stamp_s);
+      rm::Header odom_header;
+      odom_header.stamp = t;
+      odom_header.frame_id = "odom";
+      rm::WriteMessage(bag->writer(), rm::kPeopleTopic, t, rm::PersonArrayFromTracks(r.people, odom_header));
+      rm::PoseArray legs;
+      legs.header.stamp = t;
+      legs.header.frame_id = frame.scan.frame_id;
+      for (const auto& cl : r.clusters)
+        if (cl.is_leg) legs.poses.push_back(rm::PoseFromPose2(mwf::Pose2{cl.centre.x(), cl.centre.y(), 0.0}));
+      rm::WriteMessage(bag->writer(), rm::kLegsTopic, t, legs);
+    };
   }
   std::printf("mwf run: %s (%s, seed %llu), slam %s, filter %s, %s, %.0f s of sim time\n", run.scenario.name.c_str(),
               run.scenario.file.c_str(), static_cast<unsigned long long>(run.seed), run.options.slam.c_str(),
@@ -48,6 +71,7 @@ void Run(RunArgs& a, CLI::App* c) {
   std::fflush(stdout);
   const mwf::run::RunResult result = mwf::run::RunScenario(run, hooks, WallClockS);
   if (bag) bag->Close();
+  if (run.options.write_images) mwf::sim::DrawScenePicture(run.scenario, run.sim, paths, partial + "/scene.png");
   const mwf::run::RunSummary s = mwf::run::FinishRunFolder(run, result, partial);
 
   std::printf("  ended: %s after %.1f s sim in %.1f s wall (%.1fx real time)\n", result.termination.c_str(),
@@ -66,7 +90,7 @@ void Run(RunArgs& a, CLI::App* c) {
                 f.wrong_person_switches, f.collisions_static + f.collisions_people,
                 f.route_completed ? "completed" : "NOT completed");
   }
-  std::printf("  wrote %s/ (map.pgm map.yaml map.bt trajectory*.tum overlay.png metrics.json run.yaml%s)\n",
+  std::printf("  wrote %s/ (map.pgm map.yaml map.bt trajectory*.tum overlay.png scene.png metrics.json run.yaml%s)\n",
               run.out_dir.c_str(), run.options.write_bag ? " log.bag" : "");
 }
 

@@ -26,6 +26,8 @@ class BagRecorder : public SimObserver {
   // Finishes the bag; throws on I/O failure.
   void Close() { bag_.Close(); }
   std::size_t message_count() const { return bag_.message_count(); }
+  // The bag itself, for topics other components add (e.g. /scan_filtered, /people of a run).
+  rosbag::BagWriter& writer() { return bag_; }
 
  private:
   rosbag::BagWriter bag_;

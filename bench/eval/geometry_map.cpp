@@ -1,4 +1,5 @@
 // Exact ground-truth map: world geometry rasterised to the cells a 2-D laser can hit.
+#include <cstdint>
 #include "bench/eval/geometry_map.hpp"
 
 #include <algorithm>
@@ -89,6 +90,40 @@ OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resoluti
     MarkOutline(g, circle, true);
   }
   return g;
+}
+
+OccupancyGrid VisibleSurfaces(const OccupancyGrid& exact, const Eigen::Vector2d& seed_world) {
+  const auto seed = exact.WorldToCell(seed_world);
+  if (!seed || exact.at(seed->x(), seed->y()) != 0.0f)
+    throw std::invalid_argument("VisibleSurfaces: the seed point is not in a free cell of the map");
+  const int w = exact.width, h = exact.height;
+  std::vector<std::uint8_t> reached(static_cast<std::size_t>(w) * h, 0);
+  std::vector<int> stack{seed->y() * w + seed->x()};
+  reached[static_cast<std::size_t>(stack.back())] = 1;
+  while (!stack.empty()) {
+    const int k = stack.back();
+    stack.pop_back();
+    const int x = k % w, y = k / w;
+    const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
+    for (int i = 0; i < 4; ++i) {
+      if (!exact.Contains(nx[i], ny[i])) continue;
+      const int j = ny[i] * w + nx[i];
+      if (reached[static_cast<std::size_t>(j)] || exact.at(nx[i], ny[i]) != 0.0f) continue;
+      reached[static_cast<std::size_t>(j)] = 1;
+      stack.push_back(j);
+    }
+  }
+  OccupancyGrid out = exact;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (exact.at(x, y) < 0.65f) continue;
+      bool seen = false;
+      for (int dy = -1; dy <= 1 && !seen; ++dy)
+        for (int dx = -1; dx <= 1 && !seen; ++dx)
+          seen = exact.Contains(x + dx, y + dy) && reached[static_cast<std::size_t>((y + dy) * w + x + dx)];
+      if (!seen) out.at(x, y) = OccupancyGrid::kUnknown;
+    }
+  return out;
 }
 
 }  // namespace mwf::eval

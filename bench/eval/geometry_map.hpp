@@ -14,4 +14,10 @@ namespace mwf::eval {
 OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resolution_m = 0.02,
                                 double margin_m = 0.5);
 
+// The surfaces a laser in the free space around `seed_world` can ever see: free cells are flood-
+// filled (4-connected) from the seed; occupied cells with no reached cell among their 8 neighbours
+// (a wall behind a cabinet, the back of a solid against a wall) become unknown. The seed must be in
+// a free cell (throws std::invalid_argument otherwise).
+OccupancyGrid VisibleSurfaces(const OccupancyGrid& exact, const Eigen::Vector2d& seed_world);
+
 }  // namespace mwf::eval

@@ -53,5 +53,25 @@ TEST(GeometryMap, BadInputIsAClearError) {
   EXPECT_THROW(RasterizeGeometry(g, 0.0), std::invalid_argument);
 }
 
+// A room with a cabinet against its wall: the wall behind the cabinet and the cabinet's back are
+// never visible from inside; everything else is kept.
+TEST(VisibleSurfaces, DropsSurfacesNoLaserCanSee) {
+  world::Geometry g;
+  g.walls.push_back({{{0, 0}, {4, 0}, {4, 3}, {0, 3}}, true, "room"});
+  g.solids.push_back({"cabinet", {{1, 2.5}, {2, 2.5}, {2, 3}, {1, 3}}});
+  const OccupancyGrid exact = RasterizeGeometry(g, 0.05, 0.2);
+  const OccupancyGrid vis = VisibleSurfaces(exact, {0.5, 0.5});
+  auto occupied = [](const OccupancyGrid& m, const Eigen::Vector2d& p) {
+    const auto c = m.WorldToCell(p);
+    return c && m.at(c->x(), c->y()) >= 0.65f;
+  };
+  EXPECT_TRUE(occupied(exact, {1.5, 3.0}));   // wall behind the cabinet: in the exact map...
+  EXPECT_FALSE(occupied(vis, {1.5, 3.0}));    // ...but nobody can see it
+  EXPECT_TRUE(occupied(vis, {1.5, 2.5}));     // the cabinet's front
+  EXPECT_TRUE(occupied(vis, {3.0, 3.0}));     // the rest of that wall
+  EXPECT_TRUE(occupied(vis, {0.0, 1.5}));
+  EXPECT_THROW(VisibleSurfaces(exact, {1.5, 2.8}), std::invalid_argument);  // seed inside the cabinet
+}
+
 }  // namespace
 }  // namespace mwf::eval

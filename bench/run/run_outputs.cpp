@@ -68,7 +68,9 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
     exporter::WriteTum(result.truth_in_map, dir + "trajectory_truth.tum");
 
     // ADNN against the exact geometry map (world frame) and, when given, the no-people run's map.
-    const OccupancyGrid exact = eval::RasterizeGeometry(run.scenario.geometry, est.resolution_m);
+    // Exact map: the world geometry's surfaces that a laser in the robot's free space can see.
+    const OccupancyGrid exact = eval::VisibleSurfaces(eval::RasterizeGeometry(run.scenario.geometry, est.resolution_m),
+                                                      result.start_in_world.Translation());
     // The SLAM map frame is the odometry frame, which starts at the robot's true start pose: that
     // pose is the natural ICP start besides PCA's guesses (near-square rooms have ambiguous axes).
     eval::AdnnConfig ac;

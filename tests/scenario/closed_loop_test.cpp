@@ -44,7 +44,9 @@ TEST(ClosedLoop, CorridorTwoPeopleFollowingCompletesSafely) {
   const OccupancyGrid est = r.pipeline->slam()->Map();
   eval::AdnnConfig ac;
   ac.extra_starts = {r.start_in_world};
-  const auto a = eval::ComputeAdnn(eval::RasterizeGeometry(run.scenario.geometry, est.resolution_m), est, ac);
+  const auto exact = eval::VisibleSurfaces(eval::RasterizeGeometry(run.scenario.geometry, est.resolution_m),
+                                           r.start_in_world.Translation());
+  const auto a = eval::ComputeAdnn(exact, est, ac);
   EXPECT_LT(a.gt_to_est_m, 0.05);
 }
 

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The paper's experiment matrix (Sec. III): for each world, the no-people ground-truth run, then the
+# 1-person and 2-people runs with and without the people filter over N seeds, each scored by ADNN
+# against the no-people map (the paper's ground truth) and against the exact world geometry.
+# Usage: bench/experiments/paper_matrix.sh [SLAM=rbpf] [SEEDS=5] [OUT=out/experiments] [JOBS=2]
+# Writes OUT/<slam>/<world>/<case>/ run folders and OUT/<slam>/summary.md (+ summary.json).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+SLAM=${1:-rbpf}
+SEEDS=${2:-5}
+OUT=${3:-out/experiments}
+JOBS=${4:-2}
+MWF=./build/bench/cli/mwf
+[ -x "$MWF" ] || bash scripts/build.sh
+BASE="$OUT/$SLAM"
+mkdir -p "$BASE"
+jobs_file=$(mktemp)
+for world in corridor meeting_room; do
+  gt="$BASE/$world/no_people"
+  mkdir -p "$BASE/$world"
+  "$MWF" run "worlds/scenarios/${world}_no_people.yaml" --slam "$SLAM" --no-bag --out "$gt" > "$gt.log" 2>&1
+  for people in 1_person 2_people; do
+    for filter in on off; do
+      for seed in $(seq 1 "$SEEDS"); do
+        out="$BASE/$world/${people}-filter_${filter}-s${seed}"
+        echo "$MWF run worlds/scenarios/${world}_${people}.yaml --slam $SLAM --filter $filter --seed $seed --gt-map $gt/map.yaml --no-bag --no-images --out $out > $out.log 2>&1" >> "$jobs_file"
+      done
+    done
+  done
+done
+xargs -P "$JOBS" -I{} -d '\n' bash -c '{}' < "$jobs_file"
+rm -f "$jobs_file"
+python3 bench/experiments/summarize.py "$BASE" > "$BASE/summary.md"
+cat "$BASE/summary.md"

@@ -10,7 +10,7 @@ SLAM=${1:-rbpf}
 SEEDS=${2:-5}
 OUT=${3:-out/experiments}
 JOBS=${4:-2}
-MWF=./build/bench/cli/mwf
+MWF=${MWF:-./build/bench/cli/mwf}
 [ -x "$MWF" ] || bash scripts/build.sh
 BASE="$OUT/$SLAM"
 mkdir -p "$BASE"

@@ -21,6 +21,9 @@ inline constexpr const char* kTruthPeopleTopic = "/truth/people";
 // every leg: geometry_msgs/PoseArray in "map", two poses per person in /truth/people order (left, right);
 // one per scan.
 inline constexpr const char* kTruthLegsTopic = "/truth/legs";
+// every person as /truth/people but in the scan's own frame (header.frame_id = the scan's, stamp =
+// the scan's), one per scan: what `mwf eval-tracking BAG --truth-topic /truth/people_laser` scores.
+inline constexpr const char* kTruthPeopleLaserTopic = "/truth/people_laser";
 // per-beam labels of each /scan: mwf_msgs/BeamLabels with the scan's header.
 inline constexpr const char* kTruthScanLabelsTopic = "/truth/scan_labels";
 

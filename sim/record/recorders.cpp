@@ -41,8 +41,10 @@ void BagRecorder::OnScan(const ScanFrame& f) {
   truth.twist = f.truth.robot_velocity;
   ros_msgs::WriteMessage(bag_, ros_msgs::kTruthOdomTopic, time,
                          ros_msgs::OdometryFromMwf(truth, "map", "base_link_truth", truth_seq_));
-  ros_msgs::PersonArray people;
+  ros_msgs::PersonArray people, people_laser;
   people.header = MakeHeader(truth_seq_, t, "map");
+  people_laser.header = MakeHeader(truth_seq_, t, f.scan.frame_id);
+  const Pose2 laser_from_world = f.truth.laser_pose.Inverse();
   ros_msgs::PoseArray legs;
   legs.header = people.header;
   for (const auto& p : f.truth.people) {
@@ -51,10 +53,13 @@ void BagRecorder::OnScan(const ScanFrame& f) {
     person.pose = ros_msgs::PoseFromPose2({mid.x(), mid.y(), p.heading_rad});
     person.id = static_cast<std::uint32_t>(p.id);
     people.people.push_back(person);
+    person.pose = ros_msgs::PoseFromPose2(laser_from_world * Pose2{mid.x(), mid.y(), p.heading_rad});
+    people_laser.people.push_back(person);
     for (const auto& leg : p.legs) legs.poses.push_back(ros_msgs::PoseFromPose2({leg.center.x(), leg.center.y(), 0.0}));
   }
   ros_msgs::WriteMessage(bag_, ros_msgs::kTruthPeopleTopic, time, people);
   ros_msgs::WriteMessage(bag_, ros_msgs::kTruthLegsTopic, time, legs);
+  ros_msgs::WriteMessage(bag_, ros_msgs::kTruthPeopleLaserTopic, time, people_laser);
   ++truth_seq_;
 }
 

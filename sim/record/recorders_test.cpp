@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "hw/ros_msgs/bag_io.hpp"
+#include "hw/ros_msgs/conversions.hpp"
 #include "hw/ros_msgs/topics.hpp"
 #include "hw/rosbag/bag_reader.hpp"
 #include "sim/engine/simulation.hpp"
@@ -67,6 +68,16 @@ TEST(Recorders, BagAndCarmenLogsReadBack) {
   EXPECT_NEAR(scans[39].stamp_s, 0.975, 1e-9);
   const auto legs = ros_msgs::ReadTopic<ros_msgs::PoseArray>(reader, ros_msgs::kTruthLegsTopic);
   EXPECT_EQ(legs[0].msg.poses.size(), 2u);
+  // The same people in the scan's frame: world position = truth laser pose ∘ laser-frame position.
+  const auto world = ros_msgs::ReadTopic<ros_msgs::PersonArray>(reader, ros_msgs::kTruthPeopleTopic);
+  const auto in_laser = ros_msgs::ReadTopic<ros_msgs::PersonArray>(reader, ros_msgs::kTruthPeopleLaserTopic);
+  const auto truth_odom = ros_msgs::ReadOdometry(reader, ros_msgs::kTruthOdomTopic);
+  ASSERT_EQ(in_laser.size(), 40u);
+  EXPECT_EQ(in_laser[0].msg.header.frame_id, scans[0].frame_id);
+  const Pose2 laser_in_world = truth_odom[5].pose * config.laser.mount;
+  const Pose2 back = laser_in_world * ros_msgs::Pose2FromPose(in_laser[5].msg.people[0].pose);
+  EXPECT_NEAR(back.x, world[5].msg.people[0].pose.position.x, 1e-6);
+  EXPECT_NEAR(back.y, world[5].msg.people[0].pose.position.y, 1e-6);
 
   const carmen::CarmenLog full = carmen::ReadCarmenLog(carmen_path);
   ASSERT_EQ(full.lasers.size(), 40u);

@@ -64,6 +64,16 @@ void RunMetrics::OnScan(const sim::ScanFrame& frame, const pipeline::ScanResult&
     if (is_person[i] && id >= 1 && static_cast<std::size_t>(id) < person_seen.size()) person_seen[id] = true;
   }
   filter_ += filter::ScoreFilter(frame.scan, result.filtered.removed, is_person);
+  if (const agents::PersonState* leader = Leader(frame.truth)) {
+    const bool seen = leader->id >= 1 && static_cast<std::size_t>(leader->id) < person_seen.size() && person_seen[leader->id];
+    if (seen) {
+      leader_unseen_since_s_.reset();
+    } else {
+      if (!leader_unseen_since_s_) leader_unseen_since_s_ = frame.scan.stamp_s;
+      follow_.longest_leader_occlusion_s =
+          std::max(follow_.longest_leader_occlusion_s, frame.scan.stamp_s - *leader_unseen_since_s_);
+    }
+  }
 
   // CLEAR-MOT in the world frame at this scan; a person counts as ground truth when at least one
   // beam hit them (visible), tracks are moved from the odometry frame by the true robot pose.
@@ -164,7 +174,7 @@ std::string RunMetrics::FollowJson(bool follow_enabled) const {
   std::ostringstream s;
   s << "{\"follower\": " << (follow_enabled ? "true" : "false") << ", \"target_distance_m\": " << f.target_distance_m.ToJson()
     << ", \"time_following_s\": " << f.time_following_s << ", \"time_target_lost_s\": " << f.time_target_lost_s
-    << ", \"reacquisitions\": " << f.reacquisitions << ", \"wrong_person_switches\": " << f.wrong_person_switches
+    << ", \"reacquisitions\": " << f.reacquisitions << ", \"longest_leader_occlusion_s\": " << f.longest_leader_occlusion_s << ", \"wrong_person_switches\": " << f.wrong_person_switches
     << ", \"path_length_m\": " << f.path_length_m << ", \"speed_mps\": " << f.speed_mps.ToJson()
     << ", \"accel_mps2\": " << f.accel_mps2.ToJson() << ", \"jerk_mps3\": " << f.jerk_mps3.ToJson()
     << ", \"yaw_rate_rps\": " << f.yaw_rate_rps.ToJson() << ", \"min_clearance_people_m\": " << f.min_clearance_people_m

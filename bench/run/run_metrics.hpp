@@ -34,6 +34,7 @@ struct FollowMetrics {
   double time_following_s = 0.0;
   double time_target_lost_s = 0.0; // follower not tracking its target
   int reacquisitions = 0;
+  double longest_leader_occlusion_s = 0.0;  // longest run of scans with no beam on the leader
   int wrong_person_switches = 0;   // the followed track became another person than the leader
   double path_length_m = 0.0;
   Stat speed_mps, accel_mps2, jerk_mps3, yaw_rate_rps;
@@ -74,6 +75,7 @@ class RunMetrics {
   std::optional<sim::GroundTruth> prev_truth_;
   std::optional<double> prev_speed_, prev_accel_;
   std::optional<double> last_follow_s_;
+  std::optional<double> leader_unseen_since_s_;
   bool followed_is_leader_ = true;
 };
 

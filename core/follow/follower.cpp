@@ -57,6 +57,7 @@ FollowerOutput Follower::Update(const FollowerInput& in) {
 
   Twist desired;
   std::optional<Eigen::Vector2d> target_in_base;
+  double steer_heading = NAN;
   if (target) {
     out.state = FollowState::kFollowing;
     const Eigen::Vector2d rel = odom_to_base.Transform(target->position);
@@ -69,7 +70,15 @@ FollowerOutput Follower::Update(const FollowerInput& in) {
     const double ff = c_.velocity_feedforward * odom_to_base.Transform(target->position + target->velocity).x() -
                       c_.velocity_feedforward * rel.x();
     desired.vx = std::max(0.0, linear_pid_.Update(dist_err, -out.target_distance_m, dt) + std::max(0.0, ff));
-    desired.wz = angular_pid_.Update(out.target_bearing_rad, -out.target_bearing_rad, dt);
+    // Steer for the free heading nearest the target's bearing (a corner that clips the body is
+    // passed instead of pressed into); the heading error drives the angular PID.
+    const double needed = std::min(c_.safety.slow_distance_m, std::max(0.0, out.target_distance_m - c_.follow_distance_m));
+    const double heading = needed > c_.safety.stop_distance_m
+                               ? SteerAroundObstacles(*in.raw_scan, in.laser_in_base, out.target_bearing_rad, needed,
+                                                      target_in_base, c_.safety)
+                               : out.target_bearing_rad;
+    desired.wz = angular_pid_.Update(heading, -heading, dt);
+    steer_heading = heading;
     if (out.target_distance_m < c_.min_clearance_to_target_m) desired.vx = 0.0;
   } else if (selector_.state() == TargetState::kLost) {
     // Drive toward where the target should be (reveals it after a corner), then wait there.
@@ -79,7 +88,11 @@ FollowerOutput Follower::Update(const FollowerInput& in) {
     if (in_time && rel.norm() > c_.follow_distance_m * 0.5) {
       out.state = FollowState::kSearching;
       desired.vx = std::min(c_.search_speed_mps, 0.5 * rel.norm());
-      desired.wz = angular_pid_.Update(bearing, -bearing, dt);
+      const double heading = SteerAroundObstacles(*in.raw_scan, in.laser_in_base, bearing,
+                                                  std::min(c_.safety.slow_distance_m, rel.norm()), std::nullopt,
+                                                  c_.safety);
+      desired.wz = angular_pid_.Update(heading, -heading, dt);
+      steer_heading = heading;
     } else {
       out.state = FollowState::kLostWaiting;
       linear_pid_.Reset();
@@ -91,9 +104,9 @@ FollowerOutput Follower::Update(const FollowerInput& in) {
   if (out.state == FollowState::kLostWaiting && last_state_ != FollowState::kLostWaiting && out.event.empty())
     out.event = "target not re-acquired: stopped, waiting";
 
-  // Turn first when the target is far off the heading.
-  if (std::isfinite(out.target_bearing_rad)) {
-    const double f = std::clamp(1.0 - std::abs(out.target_bearing_rad) / c_.turn_slowdown_rad, 0.0, 1.0);
+  // Turn first when the steering heading is far off the robot's.
+  if (std::isfinite(steer_heading)) {
+    const double f = std::clamp(1.0 - std::abs(steer_heading) / c_.turn_slowdown_rad, 0.0, 1.0);
     desired.vx *= f;
   }
   const SafetyResult safe = LimitForSafety(desired, *in.raw_scan, in.laser_in_base, target_in_base, c_.safety);

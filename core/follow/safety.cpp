@@ -6,6 +6,35 @@
 
 namespace mwf::follow {
 
+double FreeDistance(const LaserScan& scan, const Pose2& laser_in_base, double heading_rad,
+                    const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c) {
+  const double half = c.footprint_half_width_m + c.lateral_margin_m;
+  const double ch = std::cos(heading_rad), sh = std::sin(heading_rad);
+  double free = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!scan.IsValid(i)) continue;
+    const Eigen::Vector2d p = laser_in_base.Transform(scan.Point(i));
+    if (target_in_base && (p - *target_in_base).norm() < c.target_exclusion_radius_m) continue;
+    // Point in the corridor's frame (x along the heading).
+    const double x = ch * p.x() + sh * p.y(), y = -sh * p.x() + ch * p.y();
+    if (x <= c.footprint_front_m - 0.05 || std::abs(y) > half) continue;
+    free = std::min(free, x - c.footprint_front_m);
+  }
+  return free;
+}
+
+double SteerAroundObstacles(const LaserScan& scan, const Pose2& laser_in_base, double desired, double needed_m,
+                            const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c,
+                            double max_dev, double step) {
+  if (FreeDistance(scan, laser_in_base, desired, target_in_base, c) >= needed_m) return desired;
+  for (double dev = step; dev <= max_dev + 1e-9; dev += step)
+    for (const double sign : {1.0, -1.0}) {
+      const double h = desired + sign * dev;
+      if (FreeDistance(scan, laser_in_base, h, target_in_base, c) >= needed_m) return h;
+    }
+  return desired;
+}
+
 SafetyResult LimitForSafety(const Twist& command, const LaserScan& scan, const Pose2& laser_in_base,
                             const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c) {
   SafetyResult r;
@@ -15,15 +44,7 @@ SafetyResult LimitForSafety(const Twist& command, const LaserScan& scan, const P
     r.command.vx = 0.0;
     r.limited = true;
   }
-  const double half = c.footprint_half_width_m + c.lateral_margin_m;
-  double free = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (!scan.IsValid(i)) continue;
-    const Eigen::Vector2d p = laser_in_base.Transform(scan.Point(i));
-    if (p.x() <= c.footprint_front_m - 0.05 || std::abs(p.y()) > half) continue;
-    if (target_in_base && (p - *target_in_base).norm() < c.target_exclusion_radius_m) continue;
-    free = std::min(free, p.x() - c.footprint_front_m);
-  }
+  const double free = FreeDistance(scan, laser_in_base, 0.0, target_in_base, c);
   r.free_distance_m = free;
   if (r.command.vx > 0.0 && std::isfinite(free)) {
     const double span = std::max(1e-6, c.slow_distance_m - c.stop_distance_m);

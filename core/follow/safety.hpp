@@ -28,6 +28,20 @@ struct SafetyResult {
   bool limited = false;          // the command was reduced
 };
 
+// Free distance (m) ahead of the footprint's front edge along a straight corridor of the footprint's
+// width (plus margins) pointing at `heading_rad` in the base frame (0 = straight ahead); infinity
+// when nothing is in it. Points near `target_in_base` are ignored.
+double FreeDistance(const LaserScan& raw_scan, const Pose2& laser_in_base, double heading_rad,
+                    const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c);
+
+// The heading (base frame) closest to `desired_rad`, within ±max_deviation_rad in steps of step_rad,
+// whose corridor is free for at least `needed_m`; `desired_rad` itself when it is free or when no
+// candidate is (then the caller's safety limit stops the robot). Lets the follower steer around a
+// corner that clips its body instead of pressing into it.
+double SteerAroundObstacles(const LaserScan& raw_scan, const Pose2& laser_in_base, double desired_rad,
+                            double needed_m, const std::optional<Eigen::Vector2d>& target_in_base,
+                            const SafetyConfig& c, double max_deviation_rad = 1.2, double step_rad = 0.1);
+
 // Limits `command` (body frame) using the raw scan taken with the laser at `laser_in_base`.
 // Backward motion is never allowed (a 270° scanner does not see behind the robot) and lateral
 // motion is removed. `target_in_base`, when given, excludes the followed person's own points.

@@ -48,6 +48,19 @@ TEST(Safety, IgnoresTheTargetsOwnPointsAndObstaclesBeside) {
   EXPECT_NEAR(LimitForSafety(go, side, laser, std::nullopt, c).command.vx, 1.0, 1e-9);
 }
 
+// An obstacle straight ahead at 0.5 m: the nearest free heading is found beside it, and a free
+// desired heading is kept as it is.
+TEST(Safety, SteersToTheNearestFreeHeading) {
+  const SafetyConfig c;
+  const LaserScan blocked = ScanWithObstacleAhead(0.8, 12);
+  const Pose2 laser{0.2, 0.0, 0.0};
+  EXPECT_LT(FreeDistance(blocked, laser, 0.0, std::nullopt, c), 0.8);
+  const double h = SteerAroundObstacles(blocked, laser, 0.0, 1.0, std::nullopt, c);
+  EXPECT_GT(std::abs(h), 0.2);
+  EXPECT_GE(FreeDistance(blocked, laser, h, std::nullopt, c), 1.0);
+  EXPECT_DOUBLE_EQ(SteerAroundObstacles(ScanWithObstacleAhead(5.0, 3), laser, 0.3, 1.0, std::nullopt, c), 0.3);
+}
+
 TEST(Safety, NeverBackwardsNorSideways) {
   const SafetyResult r = LimitForSafety({-0.5, 0.3, 0.0}, ScanWithObstacleAhead(5.0, 3), Pose2{}, std::nullopt, {});
   EXPECT_EQ(r.command.vx, 0.0);

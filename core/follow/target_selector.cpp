@@ -85,6 +85,8 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
   for (const PersonTrack& p : people) {
     // A new track that appeared near the prediction, never one established before the loss.
     if (p.id <= max_id_at_loss_) continue;
+    const double vc = p.velocity.norm(), vt = last_vel_.norm();
+    if (vc > c_.heading_check_speed_mps && vt > c_.heading_check_speed_mps && p.velocity.dot(last_vel_) <= 0.0) continue;
     const double d = (p.position - centre).norm();
     if (d <= best_d) {
       best_d = d;

@@ -2,7 +2,8 @@
 // selected"). The target is kept by track id through occlusions and crossings; when its track is
 // lost only a person near the target's predicted position, within a gate and a time limit, may
 // take its place; it must be a track that started after the loss (a person tracked all along, e.g.
-// a bystander, is never taken for the lost target). All positions are in the tracking (odometry) frame.
+// a bystander, is never taken for the lost target), and one walking against the target's last
+// direction is not either. All positions are in the tracking (odometry) frame.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,6 +30,8 @@ struct TargetSelectorConfig {
   double reacquire_timeout_s = 4.0;      // after this, the gate stops growing and centres on last-seen
   double prediction_speed_cap_mps = 1.5; // the predicted position uses at most this speed
   double prediction_horizon_s = 3.0;     // and extrapolates at most this long
+  double heading_check_speed_mps = 0.2;  // when both the lost target and a candidate move faster than
+                                         // this, the candidate must move the same way (cos > 0)
 };
 
 enum class TargetState { kNone, kTracking, kLost };

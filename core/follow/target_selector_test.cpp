@@ -64,6 +64,14 @@ TEST(TargetSelector, NeverTakesAPersonTrackedBeforeTheLoss) {
   EXPECT_EQ(s.Update(2.1, Pose2{}, {P(5, 4.0, 0.0), P(6, 4.2, 0.1)})->id, 6u);
 }
 
+TEST(TargetSelector, RejectsNewTrackWalkingAgainstTheTarget) {
+  TargetSelector s;
+  s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});  // walking +x
+  s.Update(0.1, Pose2{}, {});
+  EXPECT_FALSE(s.Update(0.6, Pose2{}, {P(2, 2.6, 0.0, -0.9, 0.0)}));  // at the prediction, walking -x
+  EXPECT_EQ(s.Update(0.7, Pose2{}, {P(2, 2.5, 0.0, -0.9, 0.0), P(3, 2.8, 0.1, 0.0, 0.0)})->id, 3u);  // standing
+}
+
 TEST(TargetSelector, AfterTimeoutOnlyNearLastSeen) {
   TargetSelectorConfig c;
   c.reacquire_timeout_s = 2.0;

@@ -32,7 +32,7 @@ def main(folder):
         world = os.path.basename(os.path.dirname(dirpath))
         case = os.path.basename(dirpath)
         people = case.split("-")[0]
-        key = (world, people, m["filter"] if people != "no_people" else True)
+        key = (world, people, "filter_off" not in case)
         rows.setdefault(key, []).append(m)
     out = {}
     print("| world | people | filter | runs | ADNN vs no-people (cm) | reverse (cm) | ADNN vs geometry (cm) | "

@@ -55,7 +55,7 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
   }
   std::ostringstream m;
   m << "{\n  \"scenario\": \"" << run.scenario.name << "\", \"seed\": " << run.seed << ", \"slam\": \"" << run.options.slam
-    << "\", \"filter\": " << (run.options.filter ? "true" : "false") << ", \"drive\": \""
+    << "\", \"filter_enabled\": " << (run.options.filter ? "true" : "false") << ", \"drive\": \""
     << (run.follow_enabled ? "follow" : "scripted") << "\",\n  \"termination\": \"" << result.termination << "\",\n";
 
   slam::Slam* slam = result.pipeline->slam();

@@ -1,6 +1,7 @@
 #include "bench/eval_tracking/bag_run.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -18,7 +19,9 @@ using tracking_bench::SceneAt;
 
 // A forest trained on the synthetic scenes, saved where the detector can load it.
 std::string SyntheticModel() {
-  const std::string path = ::testing::TempDir() + "/mwf_eval_tracking_forest.yml.gz";
+  // Per process: ctest -j runs this program's tests side by side, and a stale file from another
+  // build must never be read.
+  const std::string path = ::testing::TempDir() + "/mwf_eval_tracking_forest_" + std::to_string(::getpid()) + ".yml.gz";
   if (std::filesystem::exists(path)) return path;
   const perception::PerceptionConfig cfg;
   std::vector<perception::FeatureVector> x;
@@ -52,7 +55,10 @@ rosbag::MessageType HeaderlessPeopleType() {
 
 // 8 s of the synthetic scene at 40 Hz; truth every 10th scan, with or without a header.
 std::string WriteBag(bool headerless) {
-  const std::string path = ::testing::TempDir() + (headerless ? "/mwf_eval_nohdr.bag" : "/mwf_eval_hdr.bag");
+  // One file per test and process: ctest -j runs the tests of this program side by side.
+  const std::string path = ::testing::TempDir() + "/mwf_eval_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           std::to_string(::getpid()) + (headerless ? "_nohdr.bag" : "_hdr.bag");
   rosbag::BagWriter bag(path);
   for (int k = 0; k < 320; ++k) {
     const LaserScan s = CastScan(SceneAt(k), 10.0 + 0.025 * k);

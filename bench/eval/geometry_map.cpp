@@ -1,10 +1,12 @@
 // Exact ground-truth map: world geometry rasterised to the cells a 2-D laser can hit.
-#include <cstdint>
 #include "bench/eval/geometry_map.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+
+#include "sim/scenario/geometry_query.hpp"
 
 namespace mwf::eval {
 namespace {
@@ -26,18 +28,6 @@ void MarkOutline(OccupancyGrid& g, const std::vector<Eigen::Vector2d>& pts, bool
   }
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) MarkSegment(g, pts[i], pts[i + 1]);
   if (closed && pts.size() > 2) MarkSegment(g, pts.back(), pts.front());
-}
-
-// Even-odd point-in-polygon test.
-bool Inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
 }
 
 }  // namespace
@@ -76,7 +66,7 @@ OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resoluti
     const auto c0 = g.WorldToCell(slo), c1 = g.WorldToCell(shi);
     for (int iy = c0->y(); iy <= c1->y(); ++iy)
       for (int ix = c0->x(); ix <= c1->x(); ++ix)
-        if (Inside(s.points, g.CellCenter(ix, iy))) g.at(ix, iy) = OccupancyGrid::kUnknown;
+        if (world::InsidePolygon(g.CellCenter(ix, iy), s.points)) g.at(ix, iy) = OccupancyGrid::kUnknown;
   }
   for (const auto& wall : geometry.walls) MarkOutline(g, wall.points, wall.closed);
   for (const auto& s : geometry.solids) MarkOutline(g, s.points, true);

@@ -4,20 +4,12 @@
 
 #include "core/config/yaml_reader.hpp"
 #include "core/follow/follower_config.hpp"
+#include "core/follow/test_scans.hpp"
 
 namespace mwf::follow {
 namespace {
 
-LaserScan OpenScan() {
-  LaserScan s;
-  s.angle_increment = 0.25 * M_PI / 180.0;
-  s.angle_min = -135.0 * M_PI / 180.0;
-  s.angle_max = s.angle_min + 1080 * s.angle_increment;
-  s.range_min = 0.1;
-  s.range_max = 30.0;
-  s.ranges.assign(1081, 25.0f);
-  return s;
-}
+using test_scans::OpenScan;
 
 PersonTrack P(std::uint32_t id, double x, double y) {
   PersonTrack p;

@@ -2,23 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/follow/test_scans.hpp"
+
 namespace mwf::follow {
 namespace {
 
-// A 270° scan with every beam at `far` except beams within ±half_deg of straight ahead at `near`.
-LaserScan ScanWithObstacleAhead(double near, double half_deg, double far = 20.0) {
-  LaserScan s;
-  s.angle_increment = 0.25 * M_PI / 180.0;
-  s.angle_min = -135.0 * M_PI / 180.0;
-  s.angle_max = s.angle_min + 1080 * s.angle_increment;
-  s.range_min = 0.1;
-  s.range_max = 30.0;
-  for (int i = 0; i < 1081; ++i) {
-    const double a = s.Angle(i) * 180.0 / M_PI;
-    s.ranges.push_back(static_cast<float>(std::abs(a) <= half_deg ? near : far));
-  }
-  return s;
-}
+using test_scans::ScanWithObstacleAhead;
 
 TEST(Safety, PersonSteppingInFrontStopsTheRobot) {
   const SafetyConfig c;

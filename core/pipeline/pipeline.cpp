@@ -1,5 +1,7 @@
 #include "core/pipeline/pipeline.hpp"
 
+#include "core/tracking/detector_input.hpp"
+
 namespace mwf::pipeline {
 
 Pipeline::Pipeline(const PipelineConfig& config, perception::LegDetector detector, std::unique_ptr<slam::Slam> slam)
@@ -35,19 +37,8 @@ ScanResult Pipeline::AddScan(const LaserScan& scan) {
 
   // Perception (II-A): clusters with forest confidences; legs are those at or above γ.
   r.clusters = detector_.Classify(scan);
-  tracking::TrackerInput in;
-  in.stamp_s = scan.stamp_s;
-  in.scan_in_odom = r.scan_in_odom;
-  for (const auto& c : r.clusters) {
-    if (c.is_leg) {
-      in.legs.push_back({c.centre, c.confidence});
-    } else {
-      for (int i = c.first_beam; i <= c.last_beam; ++i)
-        if (scan.IsValid(static_cast<std::size_t>(i))) in.static_points.push_back(scan.Point(static_cast<std::size_t>(i)));
-    }
-  }
-  // Tracking (II-A) in the odometry frame.
-  tracker_.Update(in);
+  // Tracking (II-A) in the odometry frame: legs drive the filters, non-leg points the free-space grid.
+  tracker_.Update(tracking::MakeTrackerInput(scan, r.clusters, r.scan_in_odom));
   r.people = tracker_.People();
 
   // People filter (II-B), then SLAM. The filter always runs (its removals are measured either

@@ -27,14 +27,10 @@ std::vector<std::pair<LaserScan, Pose2>> Walk(int n) {
   return out;
 }
 
-// Every scan is a processed update (linear_update 0): the time per AddScan is the filter update.
-void BM_FilterUpdate(benchmark::State& state) {
+// Feeds the walk's scans to a filter made from `c`, one AddScan per iteration (a fresh filter
+// after the last scan, outside the timing). Returns the filter for counters.
+std::unique_ptr<rbpf::RbpfSlam> RunUpdates(benchmark::State& state, const rbpf::RbpfConfig& c) {
   const auto walk = Walk(100);
-  rbpf::RbpfConfig c;
-  c.particles = static_cast<int>(state.range(0));
-  c.grid.resolution_m = 0.02;
-  c.linear_update_m = 0.0;
-  c.angular_update_rad = 0.0;
   std::size_t i = 0;
   auto slam = std::make_unique<rbpf::RbpfSlam>(c);
   for (auto _ : state) {
@@ -47,30 +43,29 @@ void BM_FilterUpdate(benchmark::State& state) {
     slam->AddScan(walk[i].first, Odometry{walk[i].first.stamp_s, walk[i].second, {}});
     ++i;
   }
+  return slam;
+}
+
+// Every scan is a processed update (linear_update 0): the time per AddScan is the filter update.
+void BM_FilterUpdate(benchmark::State& state) {
+  rbpf::RbpfConfig c;
+  c.particles = static_cast<int>(state.range(0));
+  c.grid.resolution_m = 0.02;
+  c.linear_update_m = 0.0;
+  c.angular_update_rad = 0.0;
+  const auto slam = RunUpdates(state, c);
   state.counters["live_tiles"] = static_cast<double>(slam->LiveTiles());
 }
 BENCHMARK(BM_FilterUpdate)->Arg(30)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(200);
 
 // The same with lskip = 3 (every 4th beam matched), GMapping's knob for dense scanners.
 void BM_FilterUpdateLskip3(benchmark::State& state) {
-  const auto walk = Walk(100);
   rbpf::RbpfConfig c;
   c.grid.resolution_m = 0.02;
   c.linear_update_m = 0.0;
   c.angular_update_rad = 0.0;
   c.lskip = 3;
-  std::size_t i = 0;
-  auto slam = std::make_unique<rbpf::RbpfSlam>(c);
-  for (auto _ : state) {
-    if (i == walk.size()) {
-      state.PauseTiming();
-      slam = std::make_unique<rbpf::RbpfSlam>(c);
-      i = 0;
-      state.ResumeTiming();
-    }
-    slam->AddScan(walk[i].first, Odometry{walk[i].first.stamp_s, walk[i].second, {}});
-    ++i;
-  }
+  RunUpdates(state, c);
 }
 BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
 

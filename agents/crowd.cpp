@@ -77,6 +77,7 @@ void Crowd::Fill(std::size_t i, const Eigen::Vector2d& prev_position, const std:
                                      : Eigen::Vector2d::Zero();
   st.walking = a.body.Speed() > 0.0 || a.gait.Stepping();
   st.finished = a.body.Finished() && !a.gait.Stepping();
+  st.gone = st.finished && specs_[i].leaves_at_end;
 }
 
 }  // namespace mwf::agents

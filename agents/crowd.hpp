@@ -47,6 +47,9 @@ struct PersonSpec {
   // walking direction (so kinematic legs do not walk into the robot); 0 = off.
   double yield_distance_m = 0.9;
   double yield_half_width_m = 0.55;
+  // Leaves the world once its route is done (out through a door, off the map): from then on it is
+  // neither seen by the laser nor touched by the robot (PersonState::gone).
+  bool leaves_at_end = false;
 };
 
 class Crowd {

@@ -26,6 +26,7 @@ struct PersonState {
   std::array<LegState, 2> legs;                        // [0] left, [1] right
   bool walking = false;                                // false while standing or waiting
   bool finished = false;                               // route done
+  bool gone = false;                                   // left the world (PersonSpec::leaves_at_end)
 };
 
 }  // namespace mwf::agents

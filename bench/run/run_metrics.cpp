@@ -106,7 +106,8 @@ void RunMetrics::OnScan(const sim::ScanFrame& frame, const pipeline::ScanResult&
   prev_truth_ = tr;
   for (const auto& p : tr.people)
     for (const auto& leg : p.legs)
-      follow_.min_clearance_people_m = std::min(
+      if (!p.gone)
+        follow_.min_clearance_people_m = std::min(
           follow_.min_clearance_people_m, FootprintDistance(tr.robot_pose, length_m_, width_m_, leg.center) - leg.radius_m);
   follow_.min_clearance_walls_m =
       std::min(follow_.min_clearance_walls_m, world::FootprintCollision(geometry_, tr.robot_pose, length_m_, width_m_).distance_m);
@@ -137,6 +138,7 @@ void RunMetrics::OnFollow(double now_s, const follow::FollowerOutput& out, const
       const agents::PersonState* nearest = nullptr;
       double best = 0.75;
       for (const auto& q : truth.people) {
+        if (q.gone) continue;
         const double d = (q.position - p).norm();
         if (d < best) {
           best = d;

@@ -69,7 +69,8 @@ FollowerOutput Follower::Update(const FollowerInput& in) {
     // distance error instead of having to integrate up the cruise speed.
     const double ff = c_.velocity_feedforward * odom_to_base.Transform(target->position + target->velocity).x() -
                       c_.velocity_feedforward * rel.x();
-    desired.vx = std::max(0.0, linear_pid_.Update(dist_err, -out.target_distance_m, dt) + std::max(0.0, ff));
+    const double ff_scale = std::clamp(1.0 + dist_err / c_.feedforward_fade_m, 0.0, 1.0);
+    desired.vx = std::max(0.0, linear_pid_.Update(dist_err, -out.target_distance_m, dt) + ff_scale * std::max(0.0, ff));
     // Steer for the free heading nearest the target's bearing (a corner that clips the body is
     // passed instead of pressed into); the heading error drives the angular PID.
     const double needed = std::min(c_.safety.slow_distance_m, std::max(0.0, out.target_distance_m - c_.follow_distance_m));

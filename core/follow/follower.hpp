@@ -31,6 +31,8 @@ struct FollowerConfig {
   double stale_timeout_s = 0.25;     // scans or odometry older than this → stop
   double search_speed_mps = 0.4;     // speed toward the last-seen position while the target is lost
   double velocity_feedforward = 1.0; // fraction of the target's speed along the heading added to vx
+  double feedforward_fade_m = 0.25;  // ...fading out linearly as the robot gets this much closer than
+                                     // follow_distance (a stopping target's velocity estimate lags)
   TargetSelectorConfig target;
   SafetyConfig safety;
 };

@@ -34,6 +34,7 @@ void LoadFollowerConfig(config::MapReader& r, FollowerConfig& c) {
   positive("turn_slowdown", c.turn_slowdown_rad, "a positive angle in radians");
   positive("stale_timeout", c.stale_timeout_s, "a positive time in seconds");
   positive("search_speed", c.search_speed_mps, "a positive speed in m/s");
+  positive("feedforward_fade", c.feedforward_fade_m, "a positive distance in metres");
   r.Optional("velocity_feedforward", c.velocity_feedforward);
   r.Expect(c.velocity_feedforward >= 0.0 && c.velocity_feedforward <= 1.5, "velocity_feedforward",
            "a fraction in [0, 1.5]");
@@ -61,6 +62,10 @@ void LoadFollowerConfig(config::MapReader& r, FollowerConfig& c) {
   t.Expect(c.target.max_select_range_m > 0, "max_select_range", "a positive distance in metres");
   t.Optional("reacquire_gate", c.target.reacquire_gate_m);
   t.Expect(c.target.reacquire_gate_m > 0, "reacquire_gate", "a positive distance in metres");
+  t.Optional("reacquire_gate_growth", c.target.reacquire_gate_growth_mps);
+  t.Expect(c.target.reacquire_gate_growth_mps >= 0, "reacquire_gate_growth", "a non-negative speed in m/s");
+  t.Optional("reach_speed", c.target.reach_speed_mps);
+  t.Expect(c.target.reach_speed_mps >= 0, "reach_speed", "a non-negative speed in m/s");
   t.Optional("reacquire_timeout", c.target.reacquire_timeout_s);
   t.Expect(c.target.reacquire_timeout_s > 0, "reacquire_timeout", "a positive time in seconds");
   t.Finish();

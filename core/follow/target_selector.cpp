@@ -39,14 +39,39 @@ Eigen::Vector2d TargetSelector::PredictedPosition(double now_s) const {
   return last_pos_ + v * dt;
 }
 
+Eigen::Vector2d TargetSelector::CandidateHeading(const PersonTrack& p) const {
+  const Eigen::Vector2d moved = p.position - first_seen_.at(p.id).position;
+  if (moved.norm() >= c_.heading_min_travel_m) return moved.normalized();
+  if (p.velocity.norm() > c_.heading_check_speed_mps) return p.velocity.normalized();
+  return Eigen::Vector2d::Zero();
+}
+
+std::optional<ExpectedPersonRegion> TargetSelector::ReacquireRegion(double now_s) const {
+  if (state_ != TargetState::kLost) return std::nullopt;
+  const double lost_s = std::max(0.0, now_s - last_seen_s_);
+  const double gate = c_.reacquire_gate_m + c_.reacquire_gate_growth_mps * std::min(lost_s, c_.reacquire_timeout_s);
+  Eigen::Vector2d to = last_pos_;
+  to += heading_ * c_.reach_speed_mps * std::min(lost_s, c_.prediction_horizon_s);
+  return ExpectedPersonRegion{last_pos_, to, gate, c_.reach_half_angle_rad};
+}
+
 std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& robot_in_odom,
                                                   const std::vector<PersonTrack>& people) {
   event_.clear();
   std::ostringstream ev;
+  // First-seen times of the current tracks (ids never come back, so gone ones are forgotten).
+  for (auto it = first_seen_.begin(); it != first_seen_.end();)
+    it = std::any_of(people.begin(), people.end(), [&](const PersonTrack& p) { return p.id == it->first; })
+             ? std::next(it)
+             : first_seen_.erase(it);
+  for (const PersonTrack& p : people) first_seen_.try_emplace(p.id, FirstSeen{now_s, p.position});
   auto take = [&](const PersonTrack& p) {
+    if (id_ != p.id) history_.clear();
     id_ = p.id;
     last_pos_ = p.position;
     last_vel_ = p.velocity;
+    history_.emplace_back(now_s, p.position);
+    while (history_.size() > 1 && now_s - history_.front().first > c_.heading_window_s) history_.pop_front();
     last_seen_s_ = now_s;
     state_ = TargetState::kTracking;
     return std::optional<PersonTrack>(p);
@@ -70,25 +95,34 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
     }
   if (state_ == TargetState::kTracking) {
     state_ = TargetState::kLost;
-    max_id_at_loss_ = id_ ? *id_ : 0;
-    for (const PersonTrack& p : people) max_id_at_loss_ = std::max(max_id_at_loss_, p.id);
+    // From the most recent earlier position at least heading_min_travel_m away (a turning target's
+    // newest direction; a track stuck on one footfall skips back to before it got stuck).
+    Eigen::Vector2d travel = Eigen::Vector2d::Zero();
+    for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+      if ((history_.back().second - it->second).norm() >= c_.heading_min_travel_m) {
+        travel = history_.back().second - it->second;
+        break;
+      }
+    heading_ = travel.norm() >= c_.heading_min_travel_m            ? Eigen::Vector2d(travel.normalized())
+               : last_vel_.norm() > c_.heading_check_speed_mps ? Eigen::Vector2d(last_vel_.normalized())
+                                                                 : Eigen::Vector2d::Zero();
     ev << "target " << (id_ ? *id_ : 0) << " lost at (" << last_pos_.x() << ", " << last_pos_.y() << ")";
     event_ = ev.str();
   }
-  // Lost: only a person close to where the target should be may take its place. Within the time
-  // limit the gate is centred on the prediction; after it, on the last-seen position.
-  const double lost_s = now_s - last_seen_s_;
-  const bool in_time = lost_s <= c_.reacquire_timeout_s;
-  const Eigen::Vector2d centre = in_time ? PredictedPosition(now_s) : last_pos_;
+  // Lost: only a person close to the target's predicted path may take its place.
+  const ExpectedPersonRegion region = *ReacquireRegion(now_s);
   const PersonTrack* best = nullptr;
-  double best_d = c_.reacquire_gate_m + c_.reacquire_gate_growth_mps * std::min(lost_s, c_.reacquire_timeout_s);
+  double best_d = std::numeric_limits<double>::infinity();
   for (const PersonTrack& p : people) {
     // A new track that appeared near the prediction, never one established before the loss.
-    if (p.id <= max_id_at_loss_) continue;
-    const double vc = p.velocity.norm(), vt = last_vel_.norm();
-    if (vc > c_.heading_check_speed_mps && vt > c_.heading_check_speed_mps && p.velocity.dot(last_vel_) <= 0.0) continue;
-    const double d = (p.position - centre).norm();
-    if (d <= best_d) {
+    const double first_s = first_seen_.at(p.id).stamp_s;
+    if (first_s < last_seen_s_ - c_.track_split_grace_s || now_s - first_s < c_.min_candidate_age_s) continue;
+    const Eigen::Vector2d h = CandidateHeading(p);
+    if (h.squaredNorm() == 0.0 && now_s - first_s < c_.unknown_heading_age_s) continue;
+    if (heading_.squaredNorm() > 0.0 && h.dot(heading_) < 0.0) continue;  // walks against the target
+    if (!region.Contains(p.position)) continue;
+    const double d = (p.position - region.to).norm();  // the most advanced along the path wins
+    if (d < best_d) {
       best_d = d;
       best = &p;
     }

@@ -1,14 +1,19 @@
 // Choosing and keeping the person to follow (paper II-C: "a detected person closest to the robot is
 // selected"). The target is kept by track id through occlusions and crossings; when its track is
-// lost only a person near the target's predicted position, within a gate and a time limit, may
-// take its place; it must be a track that started after the loss (a person tracked all along, e.g.
-// a bystander, is never taken for the lost target), and one walking against the target's last
-// direction is not either. All positions are in the tracking (odometry) frame.
+// lost only a person near the target's predicted path, within a gate and a time limit, may take its
+// place. The path runs from the last-seen position along the heading at the loss, so a target that
+// stopped out of sight (waiting around a corner) is inside it too. The new person must be a track
+// that started after the loss or just before it (a person tracked all along, e.g. a bystander, is
+// never taken for the lost target), old enough for its heading to be known, and not walking against
+// the target's heading. All positions are in the tracking (odometry) frame.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
+#include <map>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -27,11 +32,29 @@ struct TargetSelectorConfig {
   double given_radius_m = 1.0;           // kGivenPosition: accept the closest person within this
   double reacquire_gate_m = 0.8;         // a candidate must be this close to the predicted position...
   double reacquire_gate_growth_mps = 0.3;  // ...a gate that widens this much per second lost
-  double reacquire_timeout_s = 4.0;      // after this, the gate stops growing and centres on last-seen
+  double reacquire_timeout_s = 4.0;      // after this the gate stops growing (and the follower stops
+                                         // searching)
   double prediction_speed_cap_mps = 1.5; // the predicted position uses at most this speed
   double prediction_horizon_s = 3.0;     // and extrapolates at most this long
+  double reach_half_angle_rad = 0.7854;  // 45°: the region also holds the wedge this far either side of
+                                         // the heading (a turn made out of sight, e.g. round a corner)
+  double reach_speed_mps = 1.5;          // the re-acquisition path runs along the last heading as far as
+                                         // a brisk walker gets in the time lost (up to the horizon): the
+                                         // velocity at the loss is often underestimated (one leg seen,
+                                         // the target speeding up round a corner)
+  double track_split_grace_s = 1.0;      // a track started this long before the loss may be the
+                                         // target's own new track (its old one lingered on a ghost)
+  double min_candidate_age_s = 0.3;      // a new track must be this old to be taken (its velocity,
+                                         // and so the heading check, means little before)...
+  double unknown_heading_age_s = 1.0;    // ...and this old while its heading is unknown (it moved less
+                                         // than heading_min_travel_m and is slower than heading_check)
   double heading_check_speed_mps = 0.2;  // when both the lost target and a candidate move faster than
                                          // this, the candidate must move the same way (cos > 0)
+  double heading_window_s = 3.0;         // the target's heading at a loss points from its most recent
+  double heading_min_travel_m = 0.5;     // position in this window at least this far from the last one
+                                         // (a track stuck on one footfall, or coasting, for its last
+                                         // second reports no velocity); else its velocity's direction
+                                         // when faster than heading_check
 };
 
 enum class TargetState { kNone, kTracking, kLost };
@@ -50,6 +73,10 @@ class TargetSelector {
   // Where the target is expected now (odometry frame); valid in kTracking and kLost.
   Eigen::Vector2d PredictedPosition(double now_s) const;
   Eigen::Vector2d LastSeenPosition() const { return last_pos_; }
+  // While lost: where the target may be re-acquired: from the last-seen position along the heading
+  // at the loss (when known) for reach_speed_mps × the time lost (at most the horizon), radius =
+  // the gate, widened to a wedge of ±reach_half_angle_rad. The tracker may start a standing person there.
+  std::optional<ExpectedPersonRegion> ReacquireRegion(double now_s) const;
   double LostForS(double now_s) const { return state_ == TargetState::kLost ? now_s - last_seen_s_ : 0.0; }
   int reacquisitions() const { return reacquisitions_; }
   // Human-readable description of the last state change ("" when none this step).
@@ -63,10 +90,18 @@ class TargetSelector {
   std::optional<std::uint32_t> id_;
   Eigen::Vector2d last_pos_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_vel_ = Eigen::Vector2d::Zero();
+  std::deque<std::pair<double, Eigen::Vector2d>> history_;  // target positions over heading_window_s
+  Eigen::Vector2d heading_ = Eigen::Vector2d::Zero();        // unit heading at the loss, zero if unknown
   double last_seen_s_ = 0.0;
   int reacquisitions_ = 0;
   std::string event_;
-  std::uint32_t max_id_at_loss_ = 0;  // only tracks started after the loss may take the target's place
+  struct FirstSeen {
+    double stamp_s;
+    Eigen::Vector2d position;
+  };
+  std::map<std::uint32_t, FirstSeen> first_seen_;  // when and where each current track was first seen
+  // Unit heading of a track (its displacement since first seen, else its velocity), zero if unknown.
+  Eigen::Vector2d CandidateHeading(const PersonTrack& p) const;
 };
 
 }  // namespace mwf::follow

@@ -48,7 +48,8 @@ TEST(TargetSelector, ReacquiresOnlyNearPrediction) {
   EXPECT_FALSE(s.Update(0.5, Pose2{}, {P(9, 1.0, 1.5)}));  // far from the prediction (2.5, 0)
   EXPECT_EQ(s.state(), TargetState::kLost);
   EXPECT_NEAR(s.PredictedPosition(1.0).x(), 3.0, 1e-12);
-  const auto t = s.Update(1.0, Pose2{}, {P(9, 1.0, 1.5), P(12, 3.2, 0.1)});  // new track near (3, 0)
+  EXPECT_FALSE(s.Update(0.7, Pose2{}, {P(9, 1.0, 1.5), P(12, 3.0, 0.1, 1.0, 0.0)}));  // new track: too young yet
+  const auto t = s.Update(1.0, Pose2{}, {P(9, 1.0, 1.5), P(12, 3.2, 0.1, 1.0, 0.0)});  // new track near (3, 0)
   ASSERT_TRUE(t);
   EXPECT_EQ(t->id, 12u);
   EXPECT_EQ(s.reacquisitions(), 1);
@@ -57,11 +58,26 @@ TEST(TargetSelector, ReacquiresOnlyNearPrediction) {
 
 TEST(TargetSelector, NeverTakesAPersonTrackedBeforeTheLoss) {
   TargetSelector s;
-  s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0), P(5, 4.0, 0.5)});  // target and a bystander
-  EXPECT_FALSE(s.Update(0.1, Pose2{}, {P(5, 4.0, 0.5)}));
-  // The bystander stands right at the prediction, but it was tracked before: not taken.
-  EXPECT_FALSE(s.Update(2.0, Pose2{}, {P(5, 4.0, 0.0)}));
-  EXPECT_EQ(s.Update(2.1, Pose2{}, {P(5, 4.0, 0.0), P(6, 4.2, 0.1)})->id, 6u);
+  for (int k = 0; k <= 20; ++k)  // target (walking +x) and a bystander, both tracked for 2 s
+    s.Update(0.1 * k, Pose2{}, {P(1, 2.0 + 0.1 * k, 0.0, 1.0, 0.0), P(5, 6.0, 0.5)});
+  EXPECT_FALSE(s.Update(2.1, Pose2{}, {P(5, 6.0, 0.5)}));
+  // The bystander stands right at the prediction, but it was tracked long before: not taken.
+  EXPECT_FALSE(s.Update(3.0, Pose2{}, {P(5, 5.0, 0.0)}));
+  EXPECT_FALSE(s.Update(3.1, Pose2{}, {P(5, 5.0, 0.0), P(6, 5.2, 0.1)}));
+  EXPECT_FALSE(s.Update(3.5, Pose2{}, {P(5, 5.0, 0.0), P(6, 5.2, 0.1)}));  // standing: heading unknown
+  EXPECT_EQ(s.Update(4.2, Pose2{}, {P(5, 5.0, 0.0), P(6, 5.2, 0.1)})->id, 6u);
+}
+
+TEST(TargetSelector, TrackStartedJustBeforeTheLossMayBeTheTargetsNewTrack) {
+  // The target's track lingers on a ghost (stuck, slow) while its real legs start a new track 0.5 s
+  // before the old one is dropped: the new one is taken.
+  TargetSelector s;
+  for (int k = 0; k <= 10; ++k) s.Update(0.1 * k, Pose2{}, {P(1, 2.0 + 0.1 * k, 0.0, 1.0, 0.0)});
+  for (int k = 11; k <= 15; ++k) s.Update(0.1 * k, Pose2{}, {P(1, 3.0, 0.0, 0.05, 0.0), P(7, 3.1 + 0.1 * (k - 11), 0.1, 0.9, 0.0)});
+  const auto t = s.Update(1.6, Pose2{}, {P(7, 3.6, 0.1, 0.9, 0.0)});
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->id, 7u);
+  EXPECT_EQ(s.reacquisitions(), 1);
 }
 
 TEST(TargetSelector, RejectsNewTrackWalkingAgainstTheTarget) {
@@ -69,18 +85,62 @@ TEST(TargetSelector, RejectsNewTrackWalkingAgainstTheTarget) {
   s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});  // walking +x
   s.Update(0.1, Pose2{}, {});
   EXPECT_FALSE(s.Update(0.6, Pose2{}, {P(2, 2.6, 0.0, -0.9, 0.0)}));  // at the prediction, walking -x
-  EXPECT_EQ(s.Update(0.7, Pose2{}, {P(2, 2.5, 0.0, -0.9, 0.0), P(3, 2.8, 0.1, 0.0, 0.0)})->id, 3u);  // standing
+  EXPECT_FALSE(s.Update(0.7, Pose2{}, {P(2, 2.5, 0.0, -0.9, 0.0), P(3, 2.8, 0.1, 0.0, 0.0)}));
+  EXPECT_EQ(s.Update(1.8, Pose2{}, {P(2, 1.6, 0.0, -0.9, 0.0), P(3, 2.8, 0.1, 0.0, 0.0)})->id, 3u);  // standing, 1.1 s
 }
 
-TEST(TargetSelector, AfterTimeoutOnlyNearLastSeen) {
+TEST(TargetSelector, NewTrackIsTakenOnlyOnceItsHeadingIsKnown) {
+  TargetSelector s;
+  s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});  // walking +x
+  s.Update(0.1, Pose2{}, {});
+  // A track just started near the prediction, still slow: too young to judge, not taken yet...
+  EXPECT_FALSE(s.Update(0.5, Pose2{}, {P(2, 2.5, 0.0, -0.1, 0.0)}));
+  // ...and 0.3 s later its velocity shows it walks against the target: never taken.
+  EXPECT_FALSE(s.Update(0.8, Pose2{}, {P(2, 2.3, 0.0, -0.7, 0.0)}));
+  EXPECT_FALSE(s.Update(0.9, Pose2{}, {P(2, 2.2, 0.0, -0.8, 0.0), P(3, 2.9, 0.0, 0.9, 0.0)}));
+  EXPECT_EQ(s.Update(1.3, Pose2{}, {P(2, 2.0, 0.0, -0.8, 0.0), P(3, 3.1, 0.0, 0.9, 0.0)})->id, 3u);
+}
+
+TEST(TargetSelector, HeadingAtTheLossComesFromTheRecentPathWhenTheLastVelocityIsStale) {
+  // The target walked +y for a second, then its track stuck (velocity ~0) before it was lost.
+  TargetSelector s;
+  for (int k = 0; k <= 10; ++k) s.Update(0.1 * k, Pose2{}, {P(1, 2.0, 0.08 * k, 0.0, 0.8)});
+  for (int k = 11; k <= 15; ++k) s.Update(0.1 * k, Pose2{}, {P(1, 2.0, 0.8, 0.0, 0.01)});
+  EXPECT_FALSE(s.Update(1.6, Pose2{}, {}));
+  const auto region = s.ReacquireRegion(3.6);  // 2.1 s lost: the path runs 3.15 m up +y
+  EXPECT_NEAR(region->to.x(), 2.0, 1e-9);
+  EXPECT_NEAR(region->to.y(), 0.8 + 1.5 * 2.1, 1e-9);  // last seen at 1.5 s
+  // A new track walking -y (towards where the target came from) is never taken.
+  EXPECT_FALSE(s.Update(3.6, Pose2{}, {P(2, 2.1, 3.0, 0.0, -0.8)}));
+  EXPECT_FALSE(s.Update(4.0, Pose2{}, {P(2, 2.1, 2.7, 0.0, -0.8)}));
+}
+
+TEST(TargetSelector, TargetThatStoppedOutOfSightIsInsideThePredictedPath) {
+  // Lost walking +x at 1 m/s from (2, 0); it stopped at (3.2, 0.1) while the prediction ran on.
+  TargetSelector s;
+  s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});
+  EXPECT_FALSE(s.Update(0.1, Pose2{}, {}));
+  const auto region = s.ReacquireRegion(3.5);
+  ASSERT_TRUE(region);
+  EXPECT_NEAR(region->to.x(), 2.0 + 1.5 * 3.0, 1e-12);  // a brisk walker's reach, capped at the 3 s horizon
+  EXPECT_NEAR(region->radius_m, 0.8 + 0.3 * 3.5, 1e-12);
+  EXPECT_FALSE(s.Update(3.5, Pose2{}, {P(4, 3.2, 0.1)}));
+  EXPECT_FALSE(s.Update(3.9, Pose2{}, {P(4, 3.2, 0.1)}));  // standing: taken once 1 s old
+  EXPECT_EQ(s.Update(4.6, Pose2{}, {P(4, 3.2, 0.1)})->id, 4u);
+  EXPECT_FALSE(s.ReacquireRegion(4.7));  // tracking again: no region
+}
+
+TEST(TargetSelector, AfterTimeoutTheGateStopsGrowing) {
   TargetSelectorConfig c;
   c.reacquire_timeout_s = 2.0;
   TargetSelector s(c);
   s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});
   s.Update(0.1, Pose2{}, {});
-  // Past the time limit a person at the old prediction is not taken; one at the last-seen spot is.
-  EXPECT_FALSE(s.Update(5.0, Pose2{}, {P(4, 5.5, 0.0)}));
-  EXPECT_EQ(s.Update(5.1, Pose2{}, {P(5, 2.1, 0.1)})->id, 5u);
+  EXPECT_NEAR(s.ReacquireRegion(50.0)->radius_m, 0.8 + 0.3 * 2.0, 1e-12);
+  // 1.5 m beside the path is outside the frozen 1.4 m gate however long the target stays lost.
+  EXPECT_FALSE(s.Update(50.0, Pose2{}, {P(4, 3.5, 1.5)}));
+  EXPECT_FALSE(s.Update(50.1, Pose2{}, {P(5, 2.1, 0.1)}));
+  EXPECT_EQ(s.Update(51.2, Pose2{}, {P(5, 2.1, 0.1)})->id, 5u);
 }
 
 }  // namespace

@@ -55,6 +55,9 @@ class Pipeline {
   // skipped and counted, never half-processed.
   ScanResult AddScan(const LaserScan& scan);
 
+  // Where a standing person is expected (the follower's lost target), or nullopt; used from the
+  // next scan on (tracking::Tracker::SetExpectedPerson).
+  void SetExpectedPerson(const std::optional<ExpectedPersonRegion>& region) { tracker_.SetExpectedPerson(region); }
   slam::Slam* slam() { return slam_.get(); }
   const tracking::Tracker& tracker() const { return tracker_; }
   const PipelineStats& stats() const { return stats_; }

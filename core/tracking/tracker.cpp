@@ -212,7 +212,7 @@ void Tracker::StartPeople() {
                       (a->filter.position() - b->filter.position()).norm() <= config_.max_pair_distance_m;
     it = keep ? std::next(it) : candidates_.erase(it);
   }
-  std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> ready;
+  std::vector<std::tuple<double, std::uint32_t, std::uint32_t, bool>> ready;  // bool: only by region
   for (std::size_t i = 0; i < free.size(); ++i)
     for (std::size_t j = i + 1; j < free.size(); ++j) {
       const LegTrack* a = free[i];
@@ -223,19 +223,21 @@ void Tracker::StartPeople() {
       const auto key = std::make_pair(a->id, b->id);
       auto it = candidates_.find(key);
       if (it == candidates_.end()) {
-        candidates_.emplace(key, Candidate{a->filter.position(), b->filter.position()});
+        candidates_.emplace(key, Candidate{a->filter.position(), b->filter.position(), last_stamp_});
         continue;
       }
       const bool moved = (a->filter.position() - it->second.anchor_a).norm() >= config_.delta_m &&
                          (b->filter.position() - it->second.anchor_b).norm() >= config_.delta_m;
+      const bool expected = expected_ && last_stamp_ - it->second.paired_since_s >= config_.expected_min_pair_s &&
+                            expected_->Contains(a->filter.position()) && expected_->Contains(b->filter.position());
       const bool confident = a->confidence > config_.c_min && b->confidence > config_.c_min;
       const bool in_free = grid_.IsFree(a->filter.position(), last_stamp_) &&
                            grid_.IsFree(b->filter.position(), last_stamp_);
-      if (moved && confident && in_free) ready.emplace_back(d, a->id, b->id);
+      if ((moved || expected) && confident && in_free) ready.emplace_back(d, a->id, b->id, !moved);
     }
   // Closest qualifying pairs first; a leg joins at most one person.
   std::sort(ready.begin(), ready.end());
-  for (const auto& [d, ida, idb] : ready) {
+  for (const auto& [d, ida, idb, by_region] : ready) {
     LegTrack* a = FindLeg(ida);
     LegTrack* b = FindLeg(idb);
     if (a->person_id != 0 || b->person_id != 0) continue;
@@ -249,6 +251,7 @@ void Tracker::StartPeople() {
     people_.push_back(p);
     candidates_.erase(std::make_pair(ida, idb));
     ++stats_.people_started;
+    if (by_region) ++stats_.people_started_in_region;
   }
 }
 

@@ -43,6 +43,7 @@ struct TrackerStats {
   std::uint64_t resets = 0;                 // gaps larger than max_time_gap_s
   std::uint64_t detections_dropped = 0;     // non-finite detection positions or confidences
   std::uint64_t people_started = 0;
+  std::uint64_t people_started_in_region = 0;  // of those, started without δ in the expected region
 };
 
 class Tracker {
@@ -61,6 +62,11 @@ class Tracker {
   const std::vector<LegTrack>& Legs() const { return legs_; }
   const TrackerStats& Stats() const { return stats_; }
   const TrackerConfig& Config() const { return config_; }
+  // Sets (or clears, with nullopt) the expected-person region used from the next Update on: a pair
+  // of free leg tracks inside it starts a person without the δ motion test once it has been a pair
+  // for expected_min_pair_s, because a followed person who waits out of sight around a corner never
+  // walks δ before the robot sees it again. The confidence and free-space tests still apply.
+  void SetExpectedPerson(const std::optional<ExpectedPersonRegion>& region) { expected_ = region; }
   // True when the local grid marks the cell of p (odometry frame) free of static objects.
   bool IsFree(const Eigen::Vector2d& p_in_odom) const { return grid_.IsFree(p_in_odom, last_stamp_); }
 
@@ -76,6 +82,7 @@ class Tracker {
   };
   struct Candidate {
     Eigen::Vector2d anchor_a, anchor_b;  // positions of the two legs when they became a pair
+    double paired_since_s = 0.0;
   };
 
   void Reset();
@@ -98,6 +105,7 @@ class Tracker {
   bool has_stamp_ = false;
   double last_stamp_ = 0.0;
   std::uint64_t scans_since_prune_ = 0;
+  std::optional<ExpectedPersonRegion> expected_;
   TrackerStats stats_;
 };
 

@@ -28,6 +28,8 @@ TrackerConfig LoadTrackerConfig(config::MapReader& r) {
   r.Optional("person_coast_s", c.person_coast_s);
   r.Expect(c.person_coast_s >= 0.0, "person_coast_s", "a number >= 0");
   Positive(r, "max_time_gap_s", c.max_time_gap_s);
+  r.Optional("expected_min_pair_s", c.expected_min_pair_s);
+  r.Expect(c.expected_min_pair_s >= 0.0, "expected_min_pair_s", "a number >= 0");
   config::MapReader g = r.Child("grid");
   Positive(g, "resolution_m", c.grid.resolution_m);
   Positive(g, "decay_time_s", c.grid.decay_time_s);

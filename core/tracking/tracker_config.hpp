@@ -18,6 +18,8 @@ struct TrackerConfig {
   double max_pair_distance_m = 0.8;     // two leg tracks farther apart are never one person
   double person_coast_s = 0.8;          // a person with no leg track left is kept (predicted) this long
   double max_time_gap_s = 1.0;          // a larger gap between scans resets all tracks
+  double expected_min_pair_s = 0.5;     // in the expected-person region (tracker.hpp), a standing
+                                        // pair must have been a pair this long to start a person
   LocalGridConfig grid;                 // free-space grid of non-leg clusters
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 namespace mwf::tracking {
 namespace {
@@ -90,6 +91,42 @@ TEST(Tracker, PersonStartsOnlyAfterBothLegsMovedDelta) {
   EXPECT_EQ(RunWalker(cfg, 0.3, 0.8), 0u);  // moved 0.3 m < δ
   EXPECT_EQ(RunWalker(cfg, 1.5, 0.8), 1u);
   EXPECT_EQ(RunWalker(cfg, 3.0, 0.8, 1.0, {}, 0.0), 0u);  // standing still: never
+}
+
+// A person standing at `at` for `seconds`, with the expected-person region `region` set.
+TrackerStats RunStander(const Eigen::Vector2d& at, double seconds, const std::optional<ExpectedPersonRegion>& region,
+                        std::size_t* people, const std::vector<Eigen::Vector2d>& statics = {}) {
+  Tracker tr;
+  tr.SetExpectedPerson(region);
+  for (int k = 0; k * kDt <= seconds; ++k) tr.Update(Scan(k * kDt, Walker(at, {0.0, 0.0}, k * kDt), statics));
+  *people = tr.People().size();
+  return tr.Stats();
+}
+
+TEST(Tracker, StandingPersonStartsOnlyInsideTheExpectedRegion) {
+  const ExpectedPersonRegion region{{0.0, 0.0}, {4.0, 0.0}, 0.5};  // capsule along +x
+  EXPECT_TRUE(region.Contains({2.0, 0.49}));
+  EXPECT_TRUE(region.Contains({-0.4, 0.2}));   // round end
+  EXPECT_FALSE(region.Contains({4.4, 0.4}));   // outside the round end (0.57 m from (4, 0))
+  EXPECT_FALSE(region.Contains({2.0, 0.6}));
+  ExpectedPersonRegion wedge = region;
+  wedge.half_angle_rad = M_PI / 4;
+  EXPECT_TRUE(wedge.Contains({2.0, 1.9}));    // 43.5° off the axis, 2.76 m out
+  EXPECT_FALSE(wedge.Contains({2.0, 2.1}));   // 46.4° off
+  EXPECT_FALSE(wedge.Contains({3.5, 3.5}));   // 45° but 4.95 m out, beyond length + radius
+  std::size_t people = 0;
+  TrackerStats st = RunStander({3.0, 0.2}, 1.0, region, &people);
+  EXPECT_EQ(people, 1u);
+  EXPECT_EQ(st.people_started_in_region, 1u);
+  RunStander({3.0, 1.5}, 3.0, region, &people);  // a stander outside the region: never
+  EXPECT_EQ(people, 0u);
+  RunStander({3.0, 0.2}, 3.0, std::nullopt, &people);  // no region: the δ rule as before
+  EXPECT_EQ(people, 0u);
+  std::vector<Eigen::Vector2d> clutter;  // the free-space test still applies inside the region
+  for (double x = 2.5; x <= 3.5; x += 0.05)
+    for (double y = -0.3; y <= 0.7; y += 0.05) clutter.emplace_back(x, y);
+  RunStander({3.0, 0.2}, 3.0, region, &people, clutter);
+  EXPECT_EQ(people, 0u);
 }
 
 TEST(Tracker, PersonNeedsConfidenceAboveCmin) {

@@ -21,6 +21,7 @@ ScriptedDriver::ScriptedDriver(const scenario::RobotRoute& route, const Pose2& s
 bool ScriptedDriver::PersonAhead(const GroundTruth& truth) const {
   const Pose2 inv = truth.robot_pose.Inverse();
   for (const auto& p : truth.people) {
+    if (p.gone) continue;
     const Eigen::Vector2d q = inv.Transform(p.position);
     if (q.x() > 0.0 && q.x() < robot_.length_m / 2 + config_.people_stop_distance_m &&
         std::abs(q.y()) < config_.people_stop_half_width_m)

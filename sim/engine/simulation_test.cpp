@@ -140,6 +140,31 @@ TEST(Simulation, StandingPersonStopsTheRobot) {
   EXPECT_EQ(sim.world().contacts().static_begun, 0);
 }
 
+TEST(Simulation, PersonWhoLeavesTheWorldIsNeitherSeenNorTouched) {
+  agents::PersonSpec leaver;  // walks 1 m to (3, 0), straight in front of the robot, then leaves
+  leaver.name = "leaver";
+  leaver.start = {3, -1.0, M_PI / 2};
+  leaver.route = {{{3, 0}, 0.0, 0.0}};
+  leaver.yield_distance_m = 0.0;
+  leaver.leaves_at_end = true;
+  SimConfig c;
+  c.laser.noise = RangeNoise::kNone;
+  Simulation sim(Room(), {leaver}, {0, 0, 0}, c, 1);
+  Recorder rec;
+  sim.AddObserver(&rec);
+  sim.RunUntil(1.0);
+  EXPECT_GT(rec.person_beams, 0);  // seen while walking
+  sim.RunUntil(5.0);               // route done after about 2.5 s
+  ASSERT_TRUE(sim.people()[0].gone);
+  rec.person_beams = 0;
+  Forward fwd(&sim);  // drive through where it stood
+  sim.AddObserver(&fwd);
+  sim.RunUntil(9.0);
+  EXPECT_EQ(rec.person_beams, 0);
+  EXPECT_GT(sim.robot().pose().x, 3.5);
+  EXPECT_EQ(sim.world().contacts().person_begun, 0);
+}
+
 TEST(Simulation, CommandTimeoutStopsTheRobot) {
   Simulation sim(Room(), {}, {0, 0, 0}, SimConfig{}, 1);
   for (int i = 0; i < 200; ++i) {  // 1 s of commands at 200 Hz

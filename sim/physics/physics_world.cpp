@@ -147,6 +147,10 @@ void PhysicsWorld::MoveLegsTo(const std::vector<agents::PersonState>& people, do
         legs_.push_back({person.id, leg, body});
         continue;
       }
+      if (person.gone) {  // left the world: no more laser returns or contacts
+        existing->body->SetEnabled(false);
+        continue;
+      }
       const b2Vec2 delta = target - existing->body->GetPosition();
       existing->body->SetLinearVelocity(static_cast<float>(1.0 / dt_s) * delta);
     }
@@ -173,6 +177,7 @@ void PhysicsWorld::CastScan(const BeamFan& fan, const Pose2& sensor, double max_
   SweepCircles(fan, sensor, max_range_m, static_circles_, ranges->data(), tags_.data());
   leg_circles_.clear();
   for (const auto& leg : legs_) {
+    if (!leg.body->IsEnabled()) continue;
     const b2Vec2 p = leg.body->GetPosition();
     const double r = leg.body->GetFixtureList()->GetShape()->m_radius;
     leg_circles_.push_back({{p.x, p.y}, r, LegTag(leg.person_id, leg.leg)});

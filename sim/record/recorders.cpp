@@ -48,6 +48,7 @@ void BagRecorder::OnScan(const ScanFrame& f) {
   ros_msgs::PoseArray legs;
   legs.header = people.header;
   for (const auto& p : f.truth.people) {
+    if (p.gone) continue;  // left the world
     ros_msgs::Person person;
     const Eigen::Vector2d mid = 0.5 * (p.legs[0].center + p.legs[1].center);
     person.pose = ros_msgs::PoseFromPose2({mid.x(), mid.y(), p.heading_rad});

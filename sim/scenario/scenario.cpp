@@ -166,6 +166,7 @@ agents::PersonSpec ReadPerson(const YAML::Node& n, const std::string& file, cons
            "a distance below wait_distance_m (" + Num(p.wait_distance_m) + " m)");
   p.yield_distance_m = NonNegative(r, "yield_distance_m", p.yield_distance_m);
   p.yield_half_width_m = NonNegative(r, "yield_half_width_m", p.yield_half_width_m);
+  r.Optional("leaves_at_end", p.leaves_at_end);
   MapReader t = r.Child("trigger");
   p.trigger.time_s = NonNegative(t, "time_s", 0.0);
   const YAML::Node near = t.Node("robot_near", false);

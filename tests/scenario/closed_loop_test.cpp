@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 #include "bench/eval/adnn.hpp"
@@ -62,6 +63,71 @@ TEST(ClosedLoop, ScanDropoutStopsThenResumes) {
   EXPECT_TRUE(stale_reported);
   EXPECT_EQ(f.collisions_static + f.collisions_people, 0);
   EXPECT_TRUE(r.route_completed) << r.termination;
+}
+
+bool HasEvent(const FollowMetrics& f, const std::string& text) {
+  for (const auto& e : f.events)
+    if (e.find(text) != std::string::npos) return true;
+  return false;
+}
+
+// True robot positions (world frame) at the scans nearest to the given times.
+std::vector<Eigen::Vector2d> RobotAt(const ResolvedRun& run, const std::vector<double>& times_s, RunResult* out) {
+  std::vector<Eigen::Vector2d> at(times_s.size(), Eigen::Vector2d::Constant(NAN));
+  RunHooks hooks;
+  hooks.on_scan = [&](const sim::ScanFrame& f, const pipeline::ScanResult&) {
+    for (std::size_t i = 0; i < times_s.size(); ++i)
+      if (std::abs(f.truth.stamp_s - times_s[i]) < 0.0125) at[i] = f.truth.robot_pose.Translation();
+  };
+  *out = RunScenario(run, hooks, Clock);
+  return at;
+}
+
+// Issue acceptance: the leader turns a blind corner and is out of sight for about 2 s while a
+// bystander comes round it towards the robot; the robot re-acquires the leader, never the bystander.
+TEST(ClosedLoop, CornerOcclusionReacquiresTheLeaderNotTheBystander) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    ResolvedRun run = Resolve("l_corridor_corner_occlusion.yaml", "none");
+    run.seed = seed;
+    const RunResult r = RunScenario(run, {}, Clock);
+    const FollowMetrics& f = r.metrics->follow();
+    EXPECT_GE(f.longest_leader_occlusion_s, 1.5) << "seed " << seed;
+    EXPECT_GE(f.reacquisitions, 1) << "seed " << seed;
+    EXPECT_TRUE(HasEvent(f, "re-acquired")) << "seed " << seed;
+    EXPECT_EQ(f.wrong_person_switches, 0) << "seed " << seed;
+    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << "seed " << seed;
+    EXPECT_TRUE(r.route_completed) << "seed " << seed << ": " << r.termination;
+  }
+}
+
+// The leader stands still 1 m in front of the robot for 30 s: the robot stops at the following
+// distance, does not creep closer, keeps the target and resumes when it walks on.
+TEST(ClosedLoop, PersonStandingInFrontForALongTimeRobotWaitsThenResumes) {
+  const ResolvedRun run = Resolve("l_corridor_person_stands_in_front.yaml", "none");
+  RunResult r;
+  const auto at = RobotAt(run, {15.0, 35.0}, &r);  // the leader stands from about 9 s to 38 s
+  const FollowMetrics& f = r.metrics->follow();
+  EXPECT_LT((at[0] - at[1]).norm(), 0.01) << "the robot moved while the leader stood";
+  EXPECT_GE(f.target_distance_m.min, run.follow.min_clearance_to_target_m);
+  EXPECT_EQ(f.time_target_lost_s, 0.0);
+  EXPECT_EQ(f.wrong_person_switches, 0);
+  EXPECT_EQ(f.collisions_static + f.collisions_people, 0);
+  EXPECT_TRUE(r.route_completed) << r.termination;
+}
+
+// The leader leaves the map through a door: the robot searches, then stops and waits, says so, and
+// the metrics count the time lost.
+TEST(ClosedLoop, TargetLeavingTheMapRobotStopsAndWaits) {
+  const ResolvedRun run = Resolve("l_corridor_target_leaves.yaml", "none");
+  RunResult r;
+  const auto at = RobotAt(run, {45.0, 69.9}, &r);  // the leader is gone at about 35 s
+  const FollowMetrics& f = r.metrics->follow();
+  EXPECT_TRUE(HasEvent(f, "lost"));
+  EXPECT_TRUE(HasEvent(f, "stopped, waiting"));
+  EXPECT_LT((at[0] - at[1]).norm(), 0.01) << "the robot moved while waiting";
+  EXPECT_GT(f.time_target_lost_s, 30.0);
+  EXPECT_EQ(f.reacquisitions, 0);
+  EXPECT_EQ(f.collisions_static + f.collisions_people, 0);
 }
 
 // Same scenario and seed → bit-identical trajectory and map (DESIGN.md "Randomness and determinism").

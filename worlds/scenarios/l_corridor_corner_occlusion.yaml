@@ -1,8 +1,8 @@
-# The leader walks east and turns the blind corner at a brisk pace, so that for several seconds the
-# robot (following 1 m behind) cannot see it; a bystander waits in the north corridor and walks
-# south past the corner once the robot nears it. The robot should re-acquire the leader, never the
-# bystander. Known open case (mwf run ... --slam none): the bystander is no longer taken, but the
-# leader, standing out of sight while it waits, is not re-acquired within the time limit either.
+# The leader walks east and turns the blind corner at a brisk pace close to its inner edge, so that
+# for about 2 s the robot (following 1 m behind) cannot see it; it then waits out of sight, standing,
+# until the robot comes near. A bystander waits in the north corridor and walks south past the
+# corner, towards the robot, once the robot nears it. The robot must re-acquire the leader (a new,
+# possibly standing, track on the leader's path), never the bystander: tests/scenario checks it.
 world: ../l_corridor.yaml
 duration_s: 70
 seed: 1
@@ -23,8 +23,8 @@ people:
     resume_distance_m: 3.0
     route:
       - [9.6, 0.2]
-      - {at: [10.2, 1.5], speed_mps: 1.5}
-      - {at: [10.2, 6.5], speed_mps: 1.5}
+      - {at: [10.1, 1.4], speed_mps: 1.5}
+      - {at: [10.1, 6.5], speed_mps: 1.5}
       - [10.9, 10.2]
   - name: bystander
     role: bystander

@@ -98,6 +98,11 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
       const eval::TrajectoryError te = eval::ComputeTrajectoryError(result.truth_in_map, traj, tc);
       sum.ate_rmse_m = te.ate_rmse_m;
       m << "  \"trajectory\": " << eval::TrajectoryErrorToJson(te) << ",\n";
+      if (result.odom_in_map.size() >= 2) {
+        const eval::TrajectoryError to = eval::ComputeTrajectoryError(result.truth_in_map, result.odom_in_map, tc);
+        sum.odom_ate_rmse_m = to.ate_rmse_m;
+        m << "  \"odometry_trajectory\": " << eval::TrajectoryErrorToJson(to) << ",\n";
+      }
     }
     m << "  \"slam_stats\": " << StatsJson(slam->Stats()) << ",\n";
     if (run.options.write_images) {

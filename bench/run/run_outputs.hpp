@@ -18,6 +18,7 @@ struct RunSummary {
   double adnn_gt_cm = -1.0;         // vs the no-people run's map (the paper's), when given
   double adnn_gt_rev_cm = -1.0;
   double ate_rmse_m = -1.0;
+  double odom_ate_rmse_m = -1.0;  // dead reckoning alone, for comparison
   double filter_precision = 0.0, filter_recall = 0.0;
   double mota = 0.0;
   double follow_distance_mean_m = 0.0, follow_distance_std_m = 0.0;

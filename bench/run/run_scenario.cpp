@@ -55,6 +55,7 @@ class ClosedLoop : public sim::SimObserver {
     last_truth_ = t;
     if (FaultConfig::Active(run_.faults.scan_dropouts, frame.scan.stamp_s)) return;
     last_result_ = pipe_.AddScan(frame.scan);
+    if (last_result_.used) result_.odom_in_map.push_back({last_result_.odom.stamp_s, last_result_.odom.pose});
     last_scan_ = frame.scan;
     metrics_.OnScan(frame, last_result_);
     if (hooks_.on_scan) hooks_.on_scan(frame, last_result_);

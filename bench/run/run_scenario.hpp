@@ -26,6 +26,7 @@ struct RunResult {
   std::unique_ptr<RunMetrics> metrics;
   std::unique_ptr<pipeline::Pipeline> pipeline;  // holds the SLAM back end (map, trajectory)
   std::vector<slam::StampedPose> truth_in_map;   // true base poses in the SLAM map frame (start = origin)
+  std::vector<slam::StampedPose> odom_in_map;    // wheel odometry at the scans used (dead reckoning)
   Pose2 start_in_world;                          // the SLAM map frame in the world
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;                      // measured by the caller's clock hook

@@ -8,6 +8,7 @@
 
 #include "bench/eval/adnn.hpp"
 #include "bench/eval/geometry_map.hpp"
+#include "bench/eval/trajectory_error.hpp"
 #include "bench/run/run_scenario.hpp"
 
 namespace mwf::run {
@@ -128,6 +129,29 @@ TEST(ClosedLoop, TargetLeavingTheMapRobotStopsAndWaits) {
   EXPECT_GT(f.time_target_lost_s, 30.0);
   EXPECT_EQ(f.reacquisitions, 0);
   EXPECT_EQ(f.collisions_static + f.collisions_people, 0);
+}
+
+double StatValue(const slam::SlamStats& s, const std::string& name) {
+  for (const auto& [k, v] : s.values)
+    if (k == name) return v;
+  return -1.0;
+}
+
+// Issue acceptance (graph back end): 1.25 laps of the shipped ring corridor with odometry drifting by
+// about 0.015 rad/m; the loop closes and the trajectory error is a small fraction of dead reckoning's.
+TEST(ClosedLoop, RingCorridorLoopClosesUnderLargeOdometryDrift) {
+  const ResolvedRun run = Resolve("ring_corridor_loop.yaml", "graph");
+  const RunResult r = RunScenario(run, {}, Clock);
+  ASSERT_TRUE(r.route_completed) << r.termination;
+  eval::TrajectoryErrorConfig tc;
+  tc.max_dt_s = 1e-3;
+  const double odom_ate = eval::ComputeTrajectoryError(r.truth_in_map, r.odom_in_map, tc).ate_rmse_m;
+  const double slam_ate = eval::ComputeTrajectoryError(r.truth_in_map, r.pipeline->slam()->Trajectory(), tc).ate_rmse_m;
+  RecordProperty("odom_ate_m", std::to_string(odom_ate));
+  RecordProperty("slam_ate_m", std::to_string(slam_ate));
+  EXPECT_GT(odom_ate, 1.0);
+  EXPECT_LT(slam_ate, 0.05 * odom_ate);
+  EXPECT_GT(StatValue(r.pipeline->slam()->Stats(), "loop_closures_accepted"), 0.0);
 }
 
 // Same scenario and seed → bit-identical trajectory and map (DESIGN.md "Randomness and determinism").

@@ -111,6 +111,7 @@ GraphSlamConfig LoadGraphSlamConfig(config::MapReader& r) {
   ReadLoop(r.Child("loop_closure"), c.loop_closure);
   ReadOptimization(r.Child("optimization"), c.optimization);
   Read(r, "map_resolution_m", c.map_resolution_m, 1e-3, 1.0);
+  Read(r, "match_interval_s", c.match_interval_s, 0.0, 10.0);
   r.Finish();
   ValidateGraphSlamConfig(c);
   return c;

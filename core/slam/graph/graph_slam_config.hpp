@@ -92,6 +92,10 @@ struct GraphSlamConfig {
   LoopClosureConfig loop_closure;
   OptimizationConfig optimization;
   double map_resolution_m = 0.02;  // resolution of Map()
+  // Local SLAM matches a scan (and may insert it) at most this often; scans in between are placed by
+  // the odometry increment from the last matched one. Matching every 40 Hz scan costs 4x the time,
+  // and in a featureless corridor each match adds a small slide along it, so fewer matches drift less.
+  double match_interval_s = 0.1;
 };
 
 // Reads a GraphSlamConfig from a mapping (keys as the struct fields, nested mappings `preprocess`,

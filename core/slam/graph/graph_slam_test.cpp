@@ -1,4 +1,5 @@
 #include "core/slam/graph/graph_slam.hpp"
+#include "core/slam/graph/local_trajectory_builder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,37 @@ TEST(GraphSlam, RingWorldLoopCloses) {
   EXPECT_LT(slam_ate, 0.1 * odom_ate);
   EXPECT_GT(Stat(r.stats, "loop_closures_accepted"), 0);
   EXPECT_GT(r.map.width, 0);
+}
+
+TEST(LocalTrajectoryBuilder, ScansBetweenMatchesArePlacedByOdometry) {
+  // 40 Hz scans with match_interval_s = 0.1: every 4th is matched; the others take the odometry
+  // increment from the last local pose and are never inserted.
+  const auto world = RingWorld();
+  GraphSlamConfig c = TestConfig();
+  c.match_interval_s = 0.1;
+  LocalTrajectoryBuilder local(c);
+  Pose2 odom{1.5, 1.5, 0.0}, last_local;
+  int matched = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Pose2 truth{1.5 + 0.01 * i, 1.5, 0.0};
+    const Pose2 prev_odom = odom;
+    odom = {truth.x + 0.002 * i, truth.y, 0.001 * i};  // drifting odometry
+    const double stamp = 0.025 * i;
+    const LaserScan scan = testing::MakeScan(world, truth, 360, 1.5 * M_PI, 30.0, stamp);
+    const auto r = local.AddRangeData(stamp, ScanToRangeData(scan, c.laser_in_base, c.preprocess), odom);
+    if (i % 4 == 0) {
+      EXPECT_TRUE(r.matched || i == 0) << i;
+      matched += r.matched;
+    } else {
+      EXPECT_FALSE(r.matched) << i;
+      EXPECT_FALSE(r.inserted) << i;
+      const Pose2 expected = last_local * Between(prev_odom, odom);
+      EXPECT_NEAR(r.local_pose.x, expected.x, 1e-12) << i;
+      EXPECT_NEAR(r.local_pose.theta, expected.theta, 1e-12) << i;
+    }
+    last_local = r.local_pose;
+  }
+  EXPECT_EQ(matched, 9);
 }
 
 TEST(GraphSlam, FeaturelessCorridorStaysNearOdometry) {

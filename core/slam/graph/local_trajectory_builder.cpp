@@ -22,6 +22,15 @@ LocalTrajectoryBuilder::Result LocalTrajectoryBuilder::AddRangeData(double stamp
   Result result;
   // Predict from the odometry increment; the local frame starts at the first odometry pose.
   const Pose2 prediction = last_local_ ? *last_local_ * Between(*last_odom_, odom_pose) : odom_pose;
+  constexpr double kStampTolerance = 1e-6;  // a 40 Hz stamp sequence matches every 4th scan at 0.1 s
+  if (last_match_stamp_s_ && stamp_s - *last_match_stamp_s_ < config_.match_interval_s - kStampTolerance) {
+    // Between matches: placed by odometry, not inserted (the next matched scan carries on from here).
+    last_local_ = prediction;
+    last_odom_ = odom_pose;
+    result.local_pose = prediction;
+    return result;
+  }
+  last_match_stamp_s_ = stamp_s;
   PointCloud points = AdaptiveVoxelFilter(data.returns, config_.preprocess.adaptive_max_length_m,
                                           config_.preprocess.adaptive_min_num_points,
                                           config_.preprocess.adaptive_max_range_m);

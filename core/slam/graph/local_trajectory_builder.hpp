@@ -39,6 +39,7 @@ class LocalTrajectoryBuilder {
   std::optional<Pose2> last_local_, last_odom_;
   std::optional<Pose2> last_inserted_pose_;
   double last_inserted_stamp_s_ = 0.0;
+  std::optional<double> last_match_stamp_s_;
 };
 
 }  // namespace mwf::slam::graph

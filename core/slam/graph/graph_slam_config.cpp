@@ -76,6 +76,9 @@ void ReadLoop(MapReader r, LoopClosureConfig& c) {
   Read(r, "sample_every_n", c.sample_every_n, 1, 100000);
   Read(r, "global_search_every_n_nodes", c.global_search_every_n_nodes, 0, 1000000);
   Read(r, "global_min_score", c.global_min_score, 0.0, 1.0);
+  Read(r, "refine_occupied_space_weight", c.refine_occupied_space_weight, 0.0, 1e9);
+  Read(r, "refine_translation_weight", c.refine_translation_weight, 0.0, 1e9);
+  Read(r, "refine_rotation_weight", c.refine_rotation_weight, 0.0, 1e9);
   r.Finish();
 }
 

@@ -67,6 +67,10 @@ struct LoopClosureConfig {
   int sample_every_n = 3;                   // try every n-th (node, submap) candidate pair
   int global_search_every_n_nodes = 50;     // whole-submap, full-turn search (0 = never)
   double global_min_score = 0.6;
+  // Ceres refinement of a branch-and-bound match (coarse then fine grid), lightly tied to its pose.
+  double refine_occupied_space_weight = 20.0;
+  double refine_translation_weight = 10.0;
+  double refine_rotation_weight = 1.0;
 };
 
 // Sparse pose graph optimisation (Hess et al. Sec. V-A, SPA). Weights are 1/σ of each residual.

@@ -99,9 +99,9 @@ void PoseGraph::TryLoopClosure(int node, int submap, bool global_search) {
   }
   // Refine on the coarse then the fine grid, lightly tied to the branch-and-bound pose.
   CeresMatcherConfig refine = config_.ceres_matcher;
-  refine.occupied_space_weight = 20.0;
-  refine.translation_weight = 10.0;
-  refine.rotation_weight = 1.0;
+  refine.occupied_space_weight = config_.loop_closure.refine_occupied_space_weight;
+  refine.translation_weight = config_.loop_closure.refine_translation_weight;
+  refine.rotation_weight = config_.loop_closure.refine_rotation_weight;
   Pose2 pose = CeresMatch(e.submap->coarse, n.points, match->pose, match->pose, refine);
   pose = CeresMatch(e.submap->fine, n.points, pose, pose, refine);
   constraints_.push_back({submap, node, pose, true});

@@ -1,6 +1,7 @@
-// `mwf slam LOG [--slam rbpf] [--out DIR] [--noise-seed N]`: offline SLAM on a CARMEN log (FLASER
-// lines; their odometry pose feeds the back end) or a ROS bag (/scan + /odom, odometry interpolated
-// at each scan stamp). Writes DIR/map.pgm + map.yaml, DIR/trajectory.txt (`t x y theta` per scan,
+// `mwf slam LOG [--slam rbpf] [--filter on|off] [--out DIR] [--noise-seed N]`: offline SLAM on a
+// CARMEN log (FLASER lines; their odometry pose feeds the back end) or a ROS bag (/scan + /odom,
+// odometry interpolated at each scan stamp). With --filter on the scans first go through the leg
+// detector, the people tracker and the people filter (core/pipeline, as `mwf run`). Writes DIR/map.pgm + map.yaml, DIR/trajectory.txt (`t x y theta` per scan,
 // the format of shared/tools/ate.py), DIR/trajectory.tum and DIR/metrics.json.
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,8 @@
 #include "bench/export/map_io.hpp"
 #include "bench/export/trajectory_io.hpp"
 #include "core/config/yaml_reader.hpp"
+#include "core/perception/perception_config.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "core/slam/rbpf/rbpf_config.hpp"
 #include "core/slam/rbpf/rbpf_slam.hpp"
 #include "hw/carmen/carmen_log.hpp"
@@ -139,25 +142,43 @@ void AddOdometryNoise(Input& in, std::uint64_t seed, double k_t, double k_r) {
 
 void WriteMetrics(const std::string& path, const std::string& log, const std::string& backend, const slam::Slam& s,
                   std::size_t scans, double wall_s, double mean_update_ms, double mean_processed_ms,
-                  std::size_t processed) {
+                  std::size_t processed, const pipeline::Pipeline* pipe) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error(path + ": cannot write");
   f << "{\n  \"log\": \"" << log << "\",\n  \"slam\": \"" << backend << "\",\n  \"input_scans\": " << scans
     << ",\n  \"wall_s\": " << wall_s << ",\n  \"mean_add_scan_ms\": " << mean_update_ms
-    << ",\n  \"mean_processed_update_ms\": " << mean_processed_ms << ",\n  \"timed_processed_updates\": " << processed;
+    << ",\n  \"mean_processed_update_ms\": " << mean_processed_ms << ",\n  \"timed_processed_updates\": " << processed
+    << ",\n  \"filter_enabled\": " << (pipe ? "true" : "false");
+  if (pipe) {
+    const pipeline::PipelineStats& ps = pipe->stats();
+    f << ",\n  \"pipeline\": {\"scans\": " << ps.scans << ", \"skipped_inconsistent\": " << ps.skipped_inconsistent
+      << ", \"skipped_no_odometry\": " << ps.skipped_no_odometry << ", \"skipped_time\": " << ps.skipped_time
+      << ", \"beams_removed\": " << ps.beams_removed << ", \"people_started\": " << pipe->tracker().Stats().people_started
+      << "}";
+  }
   for (const auto& [k, v] : s.Stats().values) f << ",\n  \"" << k << "\": " << v;
   f << "\n}\n";
 }
 
 void RunSlam(const std::string& log, const std::string& backend, const std::string& out_dir,
              const SlamBackendOptions& options, std::optional<std::uint64_t> noise_seed, const std::string& scan_topic,
-             const std::string& odom_topic) {
+             const std::string& odom_topic, bool filter) {
   const bool is_bag = log.size() > 4 && log.substr(log.size() - 4) == ".bag";
   Input in = is_bag ? LoadBag(log, scan_topic, odom_topic) : LoadCarmen(log);
   if (in.scans.empty()) throw std::runtime_error(log + ": no laser scans");
   if (noise_seed) AddOdometryNoise(in, *noise_seed, 0.05, 0.05);
-  std::unique_ptr<slam::Slam> s = MakeSlamBackend(backend, options);
-  const auto* rbpf = dynamic_cast<const slam::rbpf::RbpfSlam*>(s.get());
+  std::unique_ptr<slam::Slam> backend_slam = MakeSlamBackend(backend, options);
+  // With the filter, the pipeline owns the back end and feeds it the filtered scans.
+  std::unique_ptr<pipeline::Pipeline> pipe;
+  if (filter) {
+    pipeline::PipelineConfig pc;
+    pc.filter_enabled = true;
+    pc.laser_in_base = options.laser_pose_on_base.value_or(Pose2{});
+    pc.perception.model_path = perception::DefaultModelPath(in.scans.front().angle_increment);
+    pipe = std::make_unique<pipeline::Pipeline>(pc, perception::LegDetector(pc.perception), std::move(backend_slam));
+  }
+  slam::Slam* s = pipe ? pipe->slam() : backend_slam.get();
+  const auto* rbpf = dynamic_cast<const slam::rbpf::RbpfSlam*>(s);
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   double processed_s = 0.0;
@@ -165,7 +186,12 @@ void RunSlam(const std::string& log, const std::string& backend, const std::stri
   for (std::size_t i = 0; i < in.scans.size(); ++i) {
     const std::size_t before = rbpf ? rbpf->counters().processed : 0;
     const auto a = Clock::now();
-    s->AddScan(in.scans[i], in.odom[i]);
+    if (pipe) {
+      if (std::isfinite(in.odom[i].pose.x)) pipe->AddOdometry(in.odom[i]);
+      pipe->AddScan(in.scans[i]);
+    } else {
+      s->AddScan(in.scans[i], in.odom[i]);
+    }
     const double dt = std::chrono::duration<double>(Clock::now() - a).count();
     if (rbpf && rbpf->counters().processed > before) {
       processed_s += dt;
@@ -181,7 +207,8 @@ void RunSlam(const std::string& log, const std::string& backend, const std::stri
   exporter::SaveMap(s->Map(), out_dir + "/map");
   const double mean_ms = 1e3 * wall_s / static_cast<double>(in.scans.size());
   const double mean_proc_ms = processed ? 1e3 * processed_s / static_cast<double>(processed) : 0.0;
-  WriteMetrics(out_dir + "/metrics.json", log, backend, *s, in.scans.size(), wall_s, mean_ms, mean_proc_ms, processed);
+  WriteMetrics(out_dir + "/metrics.json", log, backend, *s, in.scans.size(), wall_s, mean_ms, mean_proc_ms, processed,
+               pipe.get());
   std::printf("%s: %zu scans (%s), %zu poses, wall %.2f s (%.2f ms/scan, %.2f ms per processed update) -> %s\n",
               s->Name().c_str(), in.scans.size(), in.kind.c_str(), traj.size(), wall_s, mean_ms, mean_proc_ms,
               out_dir.c_str());
@@ -195,6 +222,7 @@ const Registrar kSlam("slam", [](CLI::App& app) {
     std::vector<double> laser;
     std::uint64_t seed = 1;
     std::optional<std::uint64_t> noise_seed;
+    std::string filter = "off";
   };
   auto args = std::make_shared<Args>();
   c->add_option("LOG", args->log, "CARMEN log (.log / .log.gz) or ROS bag (.bag)")->required()->check(CLI::ExistingFile);
@@ -207,6 +235,8 @@ const Registrar kSlam("slam", [](CLI::App& app) {
   c->add_option("--noise-seed", args->noise_seed, "add seeded odometry noise (k_t 0.05, k_r 0.05) before SLAM");
   c->add_option("--scan-topic", args->scan_topic, "bag scan topic");
   c->add_option("--odom-topic", args->odom_topic, "bag odometry topic");
+  c->add_option("--filter", args->filter, "people tracker + filter before SLAM: on | off")
+      ->check(CLI::IsMember({"on", "off"}));
   c->callback([args] {
     SlamBackendOptions o;
     o.config_path = args->config;
@@ -216,7 +246,8 @@ const Registrar kSlam("slam", [](CLI::App& app) {
     }
     if (args->laser.size() == 3) o.laser_pose_on_base = Pose2{args->laser[0], args->laser[1], args->laser[2]};
     o.seed = args->seed;
-    RunSlam(args->log, args->backend, args->out, o, args->noise_seed, args->scan_topic, args->odom_topic);
+    RunSlam(args->log, args->backend, args->out, o, args->noise_seed, args->scan_topic, args->odom_topic,
+            args->filter == "on");
   });
 });
 

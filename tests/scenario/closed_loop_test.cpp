@@ -52,20 +52,6 @@ TEST(ClosedLoop, CorridorTwoPeopleFollowingCompletesSafely) {
   EXPECT_LT(a.gt_to_est_m, 0.05);
 }
 
-// A scan dropout of 1.5 s in the middle of following: the follower stops (stale input), then
-// resumes; the run still completes without collision and reports the stop.
-TEST(ClosedLoop, ScanDropoutStopsThenResumes) {
-  ResolvedRun run = Resolve("corridor_1_person.yaml", "none");
-  run.faults.scan_dropouts = {{30.0, 31.5}};
-  const RunResult r = RunScenario(run, {}, Clock);
-  const FollowMetrics& f = r.metrics->follow();
-  bool stale_reported = false;
-  for (const auto& e : f.events) stale_reported |= e.find("stale") != std::string::npos;
-  EXPECT_TRUE(stale_reported);
-  EXPECT_EQ(f.collisions_static + f.collisions_people, 0);
-  EXPECT_TRUE(r.route_completed) << r.termination;
-}
-
 bool HasEvent(const FollowMetrics& f, const std::string& text) {
   for (const auto& e : f.events)
     if (e.find(text) != std::string::npos) return true;
@@ -82,6 +68,43 @@ std::vector<Eigen::Vector2d> RobotAt(const ResolvedRun& run, const std::vector<d
   };
   *out = RunScenario(run, hooks, Clock);
   return at;
+}
+
+// Scan or odometry dropouts of 0.1-2 s in the middle of following: one longer than the follower's
+// stale timeout (0.25 s) stops the robot and is reported; a shorter one is ridden through. Either way
+// the run completes without collision.
+TEST(ClosedLoop, ScanDropoutStopsThenResumes) {
+  // The issue's range of dropouts, 0.1-2 s, of scans and of odometry, in the middle of following.
+  for (const double length_s : {0.1, 1.5, 2.0}) {
+    for (const bool odometry : {false, true}) {
+      ResolvedRun run = Resolve("corridor_1_person.yaml", "none");
+      (odometry ? run.faults.odom_dropouts : run.faults.scan_dropouts) = {{30.0, 30.0 + length_s}};
+      const RunResult r = RunScenario(run, {}, Clock);
+      const FollowMetrics& f = r.metrics->follow();
+      const std::string what = std::string(odometry ? "odometry" : "scan") + " dropout " + std::to_string(length_s) + " s";
+      EXPECT_EQ(HasEvent(f, "stale"), length_s > run.follow.stale_timeout_s) << what;
+      EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
+      EXPECT_EQ(f.wrong_person_switches, 0) << what;
+      EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
+    }
+  }
+}
+
+// No person in view: the follower waits where it is, and the run ends with an honest metrics file.
+TEST(ClosedLoop, NoPersonInViewRobotWaitsInPlace) {
+  // The leader stands round the corner of the L corridor, out of sight, and never walks.
+  ResolvedRun run = Resolve("l_corridor_target_leaves.yaml", "none");
+  run.scenario.people[0].start = {10.9, 9.0, -M_PI / 2};
+  run.scenario.people[0].trigger.time_s = 1e6;
+  run.scenario.duration_s = 20.0;
+  RunResult r;
+  const auto at = RobotAt(run, {0.0, 19.9}, &r);
+  const FollowMetrics& f = r.metrics->follow();
+  EXPECT_LT((at[0] - at[1]).norm(), 0.01);
+  EXPECT_EQ(f.time_following_s, 0.0);
+  EXPECT_TRUE(f.events.empty());  // no target was ever selected
+  EXPECT_EQ(f.collisions_static + f.collisions_people, 0);
+  EXPECT_FALSE(r.route_completed);
 }
 
 // Issue acceptance: the leader turns a blind corner and is out of sight for about 2 s while a

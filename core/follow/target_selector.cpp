@@ -114,7 +114,8 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
   const PersonTrack* best = nullptr;
   double best_d = std::numeric_limits<double>::infinity();
   for (const PersonTrack& p : people) {
-    // A new track that appeared near the prediction, never one established before the loss.
+    // A track first seen after the loss (or just before it: the target's own new track), never one
+    // established long before it.
     const double first_s = first_seen_.at(p.id).stamp_s;
     if (first_s < last_seen_s_ - c_.track_split_grace_s || now_s - first_s < c_.min_candidate_age_s) continue;
     const Eigen::Vector2d h = CandidateHeading(p);
@@ -130,7 +131,7 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
   if (best == nullptr) return std::nullopt;
   ++reacquisitions_;
   ev << "re-acquired target as person " << best->id << " (was " << (id_ ? *id_ : 0) << "), " << best_d
-     << " m from the prediction";
+     << " m from the end of the predicted path";
   event_ = ev.str();
   return take(*best);
 }

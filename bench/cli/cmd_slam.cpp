@@ -1,8 +1,9 @@
 // `mwf slam LOG [--slam rbpf] [--filter on|off] [--out DIR] [--noise-seed N]`: offline SLAM on a
 // CARMEN log (FLASER lines; their odometry pose feeds the back end) or a ROS bag (/scan + /odom,
 // odometry interpolated at each scan stamp). With --filter on the scans first go through the leg
-// detector, the people tracker and the people filter (core/pipeline, as `mwf run`). Writes DIR/map.pgm + map.yaml, DIR/trajectory.txt (`t x y theta` per scan,
-// the format of shared/tools/ate.py), DIR/trajectory.tum and DIR/metrics.json.
+// detector, the people tracker and the people filter (core/pipeline, as `mwf run`). Writes
+// DIR/map.pgm + map.yaml, DIR/trajectory.txt (`t x y theta` per scan, the format of
+// shared/tools/ate.py), DIR/trajectory.tum and DIR/metrics.json.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

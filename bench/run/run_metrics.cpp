@@ -104,11 +104,12 @@ void RunMetrics::OnScan(const sim::ScanFrame& frame, const pipeline::ScanResult&
     }
   }
   prev_truth_ = tr;
-  for (const auto& p : tr.people)
+  for (const auto& p : tr.people) {
+    if (p.gone) continue;  // left the world
     for (const auto& leg : p.legs)
-      if (!p.gone)
-        follow_.min_clearance_people_m = std::min(
+      follow_.min_clearance_people_m = std::min(
           follow_.min_clearance_people_m, FootprintDistance(tr.robot_pose, length_m_, width_m_, leg.center) - leg.radius_m);
+  }
   follow_.min_clearance_walls_m =
       std::min(follow_.min_clearance_walls_m, world::FootprintCollision(geometry_, tr.robot_pose, length_m_, width_m_).distance_m);
 }

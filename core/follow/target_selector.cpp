@@ -39,10 +39,9 @@ Eigen::Vector2d TargetSelector::PredictedPosition(double now_s) const {
   return last_pos_ + v * dt;
 }
 
-Eigen::Vector2d TargetSelector::CandidateHeading(const PersonTrack& p) const {
-  const Eigen::Vector2d moved = p.position - first_seen_.at(p.id).position;
-  if (moved.norm() >= c_.heading_min_travel_m) return moved.normalized();
-  if (p.velocity.norm() > c_.heading_check_speed_mps) return p.velocity.normalized();
+Eigen::Vector2d TargetSelector::Heading(const Eigen::Vector2d& travel, const Eigen::Vector2d& velocity) const {
+  if (travel.norm() >= c_.heading_min_travel_m) return travel.normalized();
+  if (velocity.norm() > c_.heading_check_speed_mps) return velocity.normalized();
   return Eigen::Vector2d::Zero();
 }
 
@@ -50,8 +49,7 @@ std::optional<ExpectedPersonRegion> TargetSelector::ReacquireRegion(double now_s
   if (state_ != TargetState::kLost) return std::nullopt;
   const double lost_s = std::max(0.0, now_s - last_seen_s_);
   const double gate = c_.reacquire_gate_m + c_.reacquire_gate_growth_mps * std::min(lost_s, c_.reacquire_timeout_s);
-  Eigen::Vector2d to = last_pos_;
-  to += heading_ * c_.reach_speed_mps * std::min(lost_s, c_.prediction_horizon_s);
+  const Eigen::Vector2d to = last_pos_ + heading_ * c_.reach_speed_mps * std::min(lost_s, c_.prediction_horizon_s);
   return ExpectedPersonRegion{last_pos_, to, gate, c_.reach_half_angle_rad};
 }
 
@@ -103,9 +101,7 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
         travel = history_.back().second - it->second;
         break;
       }
-    heading_ = travel.norm() >= c_.heading_min_travel_m            ? Eigen::Vector2d(travel.normalized())
-               : last_vel_.norm() > c_.heading_check_speed_mps ? Eigen::Vector2d(last_vel_.normalized())
-                                                                 : Eigen::Vector2d::Zero();
+    heading_ = Heading(travel, last_vel_);
     ev << "target " << (id_ ? *id_ : 0) << " lost at (" << last_pos_.x() << ", " << last_pos_.y() << ")";
     event_ = ev.str();
   }
@@ -118,7 +114,7 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
     // established long before it.
     const double first_s = first_seen_.at(p.id).stamp_s;
     if (first_s < last_seen_s_ - c_.track_split_grace_s || now_s - first_s < c_.min_candidate_age_s) continue;
-    const Eigen::Vector2d h = CandidateHeading(p);
+    const Eigen::Vector2d h = Heading(p.position - first_seen_.at(p.id).position, p.velocity);
     if (h.squaredNorm() == 0.0 && now_s - first_s < c_.unknown_heading_age_s) continue;
     if (heading_.squaredNorm() > 0.0 && h.dot(heading_) < 0.0) continue;  // walks against the target
     if (!region.Contains(p.position)) continue;

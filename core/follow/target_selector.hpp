@@ -48,8 +48,9 @@ struct TargetSelectorConfig {
                                          // and so the heading check, means little before)...
   double unknown_heading_age_s = 1.0;    // ...and this old while its heading is unknown (it moved less
                                          // than heading_min_travel_m and is slower than heading_check)
-  double heading_check_speed_mps = 0.2;  // when both the lost target and a candidate move faster than
-                                         // this, the candidate must move the same way (cos > 0)
+  double heading_check_speed_mps = 0.2;  // a velocity faster than this gives a heading when the path
+                                         // is too short; a candidate with a known heading must not
+                                         // move against the lost target's (cos < 0)
   double heading_window_s = 3.0;         // the target's heading at a loss points from its most recent
   double heading_min_travel_m = 0.5;     // position in this window at least this far from the last one
                                          // (a track stuck on one footfall, or coasting, for its last
@@ -100,8 +101,10 @@ class TargetSelector {
     Eigen::Vector2d position;
   };
   std::map<std::uint32_t, FirstSeen> first_seen_;  // when and where each current track was first seen
-  // Unit heading of a track (its displacement since first seen, else its velocity), zero if unknown.
-  Eigen::Vector2d CandidateHeading(const PersonTrack& p) const;
+  // Unit heading from a displacement when at least heading_min_travel_m, else from a velocity faster
+  // than heading_check_speed_mps, else zero (unknown). Used for the target at its loss (its recent
+  // path) and for candidates (their path since first seen).
+  Eigen::Vector2d Heading(const Eigen::Vector2d& travel, const Eigen::Vector2d& velocity) const;
 };
 
 }  // namespace mwf::follow

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace mwf {
@@ -41,8 +42,9 @@ struct ExpectedPersonRegion {
     const double len2 = seg.squaredNorm();
     const double t = len2 > 0.0 ? std::clamp(rel.dot(seg) / len2, 0.0, 1.0) : 0.0;
     if ((p - (from + t * seg)).norm() <= radius_m) return true;
-    if (len2 == 0.0 || half_angle_rad <= 0.0 || rel.norm() > std::sqrt(len2) + radius_m) return false;
-    return rel.dot(seg) >= std::cos(half_angle_rad) * rel.norm() * std::sqrt(len2);
+    const double len = std::sqrt(len2), dist = rel.norm();
+    if (len == 0.0 || half_angle_rad <= 0.0 || dist > len + radius_m) return false;
+    return rel.dot(seg) >= std::cos(half_angle_rad) * dist * len;
   }
 };
 

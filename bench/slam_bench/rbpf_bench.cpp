@@ -67,6 +67,17 @@ void BM_FilterUpdateLskip3(benchmark::State& state) {
   c.lskip = 3;
   RunUpdates(state, c);
 }
+// 30 particles with the matching end points thinned to match_point_spacing_m (mm as argument).
+void BM_FilterUpdateSpacing(benchmark::State& state) {
+  rbpf::RbpfConfig c;
+  c.grid.resolution_m = 0.02;
+  c.linear_update_m = 0.0;
+  c.angular_update_rad = 0.0;
+  c.match_point_spacing_m = static_cast<double>(state.range(0)) / 1000.0;
+  RunUpdates(state, c);
+}
+BENCHMARK(BM_FilterUpdateSpacing)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(200);
+
 BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
 
 void BM_IntelWholeLog(benchmark::State& state) {

@@ -27,6 +27,8 @@ void CheckGridConfig(const GridConfig& c) {
   need(std::isfinite(c.hit_logodds) && c.hit_logodds > 0.0f, "hit_logodds must be > 0");
   need(std::isfinite(c.miss_logodds) && c.miss_logodds < 0.0f, "miss_logodds must be < 0");
   need(std::isfinite(c.clamp_logodds) && c.clamp_logodds > 0.0f, "clamp_logodds must be > 0");
+  need(std::isfinite(c.occupied_logodds) && std::abs(c.occupied_logodds) < c.clamp_logodds,
+       "occupied_logodds must lie strictly between -clamp_logodds and clamp_logodds");
   need(std::isfinite(c.max_memory_mb) && c.max_memory_mb >= 0.0, "max_memory_mb must be >= 0 (0 = no bound)");
   need(std::isfinite(c.max_extent_m) && c.max_extent_m > 0.0, "max_extent_m must be > 0");
 }
@@ -111,16 +113,17 @@ void LogOddsGrid::Add(int ix, int iy, float delta) {
   Tile& t = Writable(SlotFor(ix >> kTileBits, iy >> kTileBits));
   float& v = t.logodds[static_cast<std::size_t>(TileIndex(ix, iy))];
   v = std::clamp(v + delta, -config_.clamp_logodds, config_.clamp_logodds);
+  SetOccupiedBit(t, ix, iy, v > config_.occupied_logodds);
 }
 
 Eigen::Vector2d LogOddsGrid::HitMean(int ix, int iy) const {
   const Eigen::Vector2d c = CellCenter({ix, iy});
   const Tile* t = TileOf(ix, iy);
   if (t == nullptr) return c;
-  const std::size_t i = static_cast<std::size_t>(TileIndex(ix, iy));
-  if (t->hits[i] == 0) return c;
+  const Tile::HitMean& m = t->hits[static_cast<std::size_t>(TileIndex(ix, iy))];
+  if (m.count == 0) return c;
   const double k = config_.resolution_m / Tile::kMeanScale;
-  return {c.x() + k * t->mean_dx[i], c.y() + k * t->mean_dy[i]};
+  return {c.x() + k * m.dx, c.y() + k * m.dy};
 }
 
 void LogOddsGrid::InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit) {
@@ -135,48 +138,48 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
                       const Eigen::Vector2d* end_point) {
   Reserve(from, to);
   const float miss = config_.miss_logodds, hit = config_.hit_logodds, clamp = config_.clamp_logodds;
-  // One-tile cache: within this call no copy of the grid can be made, so a tile made writable
-  // stays exclusively ours until the ray leaves it.
-  int cached_tx = 0, cached_ty = 0;
-  Tile* cached = nullptr;
-  auto update = [&](int ix, int iy, float delta) {
-    const int tx = ix >> kTileBits, ty = iy >> kTileBits;
-    if (cached == nullptr || tx != cached_tx || ty != cached_ty) {
-      cached = &Writable(SlotFor(tx, ty));
-      cached_tx = tx;
-      cached_ty = ty;
-    }
-    float& v = cached->logodds[static_cast<std::size_t>(TileIndex(ix, iy))];
-    v = std::clamp(v + delta, -clamp, clamp);
-  };
-  // Bresenham's line algorithm over all octants.
+  const float occ = config_.occupied_logodds;
+  // Bresenham's line algorithm over all octants. The cells before `to` get `miss` (< 0, so only the
+  // lower clamp can apply); the walk runs tile by tile so the copy-on-write lookup happens once per
+  // tile entered: within this call no copy of the grid can be made, so a tile made writable stays
+  // exclusively ours.
   int x = from.x(), y = from.y();
   const int dx = std::abs(to.x() - x), dy = -std::abs(to.y() - y);
   const int sx = x < to.x() ? 1 : -1, sy = y < to.y() ? 1 : -1;
   int err = dx + dy;
   while (x != to.x() || y != to.y()) {
-    update(x, y, miss);
-    const int e2 = 2 * err;
-    if (e2 >= dy) {
-      err += dy;
-      x += sx;
-    }
-    if (e2 <= dx) {
-      err += dx;
-      y += sy;
-    }
+    const int tx = x >> kTileBits, ty = y >> kTileBits;
+    Tile& t = Writable(SlotFor(tx, ty));
+    do {
+      const std::size_t i = static_cast<std::size_t>(TileIndex(x, y));
+      const float v = std::max(t.logodds[i] + miss, -clamp);
+      t.logodds[i] = v;
+      SetOccupiedBit(t, x, y, v > occ);
+      const int e2 = 2 * err;
+      if (e2 >= dy) {
+        err += dy;
+        x += sx;
+      }
+      if (e2 <= dx) {
+        err += dx;
+        y += sy;
+      }
+    } while ((x != to.x() || y != to.y()) && (x >> kTileBits) == tx && (y >> kTileBits) == ty);
   }
-  update(to.x(), to.y(), end_is_hit ? hit : miss);
+  Tile& last = Writable(SlotFor(to.x() >> kTileBits, to.y() >> kTileBits));
+  const std::size_t i = static_cast<std::size_t>(TileIndex(to.x(), to.y()));
+  last.logodds[i] = std::clamp(last.logodds[i] + (end_is_hit ? hit : miss), -clamp, clamp);
+  SetOccupiedBit(last, to.x(), to.y(), last.logodds[i] > occ);
   if (end_point != nullptr) {
     // Running mean of the end points in the cell, quantised relative to the cell centre.
-    const std::size_t i = static_cast<std::size_t>(TileIndex(to.x(), to.y()));
+    Tile::HitMean& m = last.hits[i];
     const Eigen::Vector2d off = (*end_point - CellCenter(to)) * (Tile::kMeanScale / config_.resolution_m);
-    const int n = std::min<int>(cached->hits[i] + 1, 65535);
-    cached->hits[i] = static_cast<std::uint16_t>(n);
-    const double mx = cached->mean_dx[i] + (std::clamp(off.x(), -30000.0, 30000.0) - cached->mean_dx[i]) / n;
-    const double my = cached->mean_dy[i] + (std::clamp(off.y(), -30000.0, 30000.0) - cached->mean_dy[i]) / n;
-    cached->mean_dx[i] = static_cast<std::int16_t>(std::lround(mx));
-    cached->mean_dy[i] = static_cast<std::int16_t>(std::lround(my));
+    const int n = std::min<int>(m.count + 1, 65535);
+    m.count = static_cast<std::uint16_t>(n);
+    const double mx = m.dx + (std::clamp(off.x(), -30000.0, 30000.0) - m.dx) / n;
+    const double my = m.dy + (std::clamp(off.y(), -30000.0, 30000.0) - m.dy) / n;
+    m.dx = static_cast<std::int16_t>(std::lround(mx));
+    m.dy = static_cast<std::int16_t>(std::lround(my));
   }
 }
 

@@ -29,14 +29,28 @@ class MapMemoryError : public std::runtime_error {
 // One tile's cells, row-major (index = ly * kTileSize + lx). 0 log-odds = never observed. Each
 // cell also keeps the mean of the beam end points that fell in it (as GMapping's PointAccumulator),
 // as an offset from the cell centre in units of resolution / kMeanScale, and their count.
+// `occupied` mirrors the log-odds as one bit per cell (bit lx of row ly set ⇔ log-odds above
+// GridConfig::occupied_logodds), so a scan matcher tests a row of a kernel with one load.
 struct Tile {
   static constexpr float kMeanScale = 60000.0f;
+  static_assert(kTileSize == 64, "a row of `occupied` is one 64-bit word");
   std::array<float, kTileCells> logodds{};
-  std::array<std::int16_t, kTileCells> mean_dx{}, mean_dy{};
-  std::array<std::uint16_t, kTileCells> hits{};
+  std::array<std::uint64_t, kTileSize> occupied{};
+  // End-point mean and count of one cell, together so a matcher reads them with one cache line.
+  struct HitMean {
+    std::int16_t dx = 0, dy = 0;
+    std::uint16_t count = 0;
+  };
+  std::array<HitMean, kTileCells> hits{};
 };
 constexpr int TileIndex(int ix, int iy) {
   return ((iy & (kTileSize - 1)) << kTileBits) | (ix & (kTileSize - 1));
+}
+// Sets or clears the occupancy bit of cell (ix, iy) of tile t (branch-free).
+inline void SetOccupiedBit(Tile& t, int ix, int iy, bool occupied) {
+  const std::uint64_t bit = std::uint64_t{1} << (ix & (kTileSize - 1));
+  std::uint64_t& row = t.occupied[static_cast<std::size_t>(iy & (kTileSize - 1))];
+  row = (row & ~bit) | (static_cast<std::uint64_t>(occupied) << (ix & (kTileSize - 1)));
 }
 
 // Counts the live tiles of every grid sharing it (unique storage, shared tiles counted once).
@@ -65,6 +79,7 @@ struct GridConfig {
   float hit_logodds = 0.85f;      // added to a cell holding a beam end point
   float miss_logodds = -0.4f;     // added to a cell a beam passed through
   float clamp_logodds = 5.0f;     // cells stay in [-clamp, +clamp]
+  float occupied_logodds = 0.0f;  // a cell is occupied (for matching) when its log-odds is above this
   double max_memory_mb = 1024.0;  // bound on live tile storage of all grids sharing a budget; 0 = none
   double max_extent_m = 4000.0;   // bound on the side of the grid's bounding box
 };
@@ -102,6 +117,19 @@ class LogOddsGrid {
     const Tile* t = tiles_[ty * static_cast<unsigned>(tiles_w_) + tx].get();
     if (t == nullptr) return 0.0f;
     return t->logodds[static_cast<std::size_t>(TileIndex(ix, iy))];
+  }
+  // Occupancy bits of the `width` (1..32) cells x_lo .. x_lo + width - 1 of row y: bit j is cell
+  // x_lo + j. Cells never written are not occupied.
+  std::uint32_t OccupiedBits(int x_lo, int y, int width) const {
+    const std::uint64_t mask = (std::uint64_t{1} << width) - 1;
+    const int lx = x_lo & (kTileSize - 1);
+    const Tile* a = TileOf(x_lo, y);
+    std::uint64_t bits = a ? a->occupied[static_cast<std::size_t>(y & (kTileSize - 1))] >> lx : 0;
+    if (lx + width > kTileSize) {  // the run continues in the next tile to the right
+      const Tile* b = TileOf(x_lo + width - 1, y);
+      if (b) bits |= b->occupied[static_cast<std::size_t>(y & (kTileSize - 1))] << (kTileSize - lx);
+    }
+    return static_cast<std::uint32_t>(bits & mask);
   }
   // The tile holding cell (ix, iy), or nullptr when never written.
   const Tile* TileOf(int ix, int iy) const {

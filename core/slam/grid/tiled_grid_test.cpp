@@ -140,12 +140,47 @@ TEST(LogOddsGrid, ExtentBoundGivesClearError) {
   EXPECT_THROW(g.InsertRay({0, 0}, {0, -2000}, true), MapMemoryError);
 }
 
+// The occupancy bits are the log-odds test (> occupied_logodds) for every cell after rays, direct
+// writes and copy-on-write clones, including rows that cross tile borders.
+TEST(LogOddsGrid, OccupancyBitsMirrorLogOdds) {
+  GridConfig c = Config(0.05);
+  c.occupied_logodds = 0.3f;
+  LogOddsGrid a(c);
+  for (int i = 0; i < 40; ++i) {
+    const double t = 0.157 * i;
+    a.InsertBeam({0.1, -0.2}, {0.1 + 5.0 * std::cos(t), -0.2 + 4.0 * std::sin(t)}, i % 3 != 0);
+  }
+  a.Add(-70, 3, 0.2f);  // below the threshold
+  a.Add(-71, 3, 0.4f);  // above it
+  LogOddsGrid b = a;    // shares every tile
+  for (int i = 0; i < 10; ++i) b.InsertBeam({0.0, 0.0}, {3.0, 0.3 * i - 1.5}, true);
+  for (const LogOddsGrid* g : {&a, &b}) {
+    Eigen::Vector2i lo, hi;
+    g->Bounds(lo, hi);
+    int occupied = 0;
+    for (int y = lo.y(); y < hi.y(); ++y)
+      for (int x = lo.x() - 3; x < hi.x(); x += 7) {
+        const std::uint32_t bits = g->OccupiedBits(x, y, 7);
+        for (int j = 0; j < 7; ++j) {
+          const bool expect = g->LogOdds(x + j, y) > c.occupied_logodds;
+          ASSERT_EQ(((bits >> j) & 1u) != 0, expect) << "cell " << x + j << ", " << y;
+          occupied += expect;
+        }
+      }
+    EXPECT_GT(occupied, 20);
+  }
+  EXPECT_EQ(a.OccupiedBits(-71, 3, 2), 0b01u);
+}
+
 TEST(LogOddsGrid, BadConfigIsRejected) {
   GridConfig c;
   c.resolution_m = 0.0;
   EXPECT_THROW(LogOddsGrid{c}, std::invalid_argument);
   c = GridConfig{};
   c.miss_logodds = 0.5f;
+  EXPECT_THROW(LogOddsGrid{c}, std::invalid_argument);
+  c = GridConfig{};
+  c.occupied_logodds = c.clamp_logodds;  // no cell could ever be occupied
   EXPECT_THROW(LogOddsGrid{c}, std::invalid_argument);
 }
 

@@ -24,13 +24,13 @@ void CheckRbpfConfig(const RbpfConfig& c) {
   Need(m.iterations >= 0 && m.iterations <= 30, "matcher.iterations must be in [0, 30]");
   Need(Finite(m.lsigma) && m.lsigma > 0, "matcher.lsigma must be > 0");
   Need(Finite(m.null_likelihood) && m.null_likelihood <= 0, "matcher.null_likelihood must be <= 0");
-  Need(std::isfinite(m.occupied_logodds), "matcher.occupied_logodds must be finite");
   const MotionNoise& n = c.motion;
   Need(Finite(n.srr) && Finite(n.srt) && Finite(n.str) && Finite(n.stt) && n.srr >= 0 && n.srt >= 0 &&
            n.str >= 0 && n.stt >= 0,
        "motion.srr, srt, str, stt must be >= 0");
   Need(Finite(c.ogain) && c.ogain > 0, "ogain must be > 0");
   Need(c.lskip >= 0 && c.lskip <= 1000, "lskip must be in [0, 1000]");
+  Need(Finite(c.match_point_spacing_m) && c.match_point_spacing_m >= 0, "match_point_spacing_m must be >= 0");
   Need(Finite(c.minimum_score), "minimum_score must be finite");
   Need(Finite(c.linear_update_m) && c.linear_update_m >= 0, "linear_update_m must be >= 0");
   Need(Finite(c.angular_update_rad) && c.angular_update_rad >= 0, "angular_update_rad must be >= 0");
@@ -64,6 +64,9 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
     if (g.Optional("hit_logodds", c.grid.hit_logodds)) g.Expect(c.grid.hit_logodds > 0, "hit_logodds", "a number > 0");
     if (g.Optional("miss_logodds", c.grid.miss_logodds)) g.Expect(c.grid.miss_logodds < 0, "miss_logodds", "a number < 0");
     if (g.Optional("clamp_logodds", c.grid.clamp_logodds)) g.Expect(c.grid.clamp_logodds > 0, "clamp_logodds", "a number > 0");
+    if (g.Optional("occupied_logodds", c.grid.occupied_logodds))
+      g.Expect(std::abs(c.grid.occupied_logodds) < c.grid.clamp_logodds, "occupied_logodds",
+               "a number strictly between -clamp_logodds and clamp_logodds");
     non_negative(g, "max_memory_mb", c.grid.max_memory_mb);
     if (g.Optional("max_extent_m", c.grid.max_extent_m)) g.Expect(c.grid.max_extent_m > 0, "max_extent_m", "a number > 0");
     g.Finish();
@@ -80,7 +83,6 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
     if (m.Optional("lsigma", c.matcher.lsigma)) m.Expect(c.matcher.lsigma > 0, "lsigma", "a number > 0");
     if (m.Optional("null_likelihood", c.matcher.null_likelihood))
       m.Expect(c.matcher.null_likelihood <= 0, "null_likelihood", "a number <= 0");
-    m.Optional("occupied_logodds", c.matcher.occupied_logodds);
     m.Optional("free_check", c.matcher.free_check);
     m.Finish();
   }
@@ -94,6 +96,7 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
   }
   positive("ogain", c.ogain);
   if (r.Optional("lskip", c.lskip)) r.Expect(c.lskip >= 0 && c.lskip <= 1000, "lskip", "a whole number in [0, 1000]");
+  non_negative(r, "match_point_spacing_m", c.match_point_spacing_m);
   r.Optional("minimum_score", c.minimum_score);
   non_negative(r, "linear_update_m", c.linear_update_m);
   non_negative(r, "angular_update_rad", c.angular_update_rad);

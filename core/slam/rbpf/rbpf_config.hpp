@@ -20,6 +20,10 @@ struct RbpfConfig {
   MotionNoise motion;                // srr, srt, str, stt
   double ogain = 3.0;                // weight smoothing: w ∝ exp((l − lmax) / (ogain·N))
   int lskip = 0;                     // use every (lskip+1)-th beam for matching and weighting
+  // Of those, match only end points at least this far from the previous one kept, in scan order
+  // (0 = all). Dense scanners put several end points per cell on near surfaces; thinning them to a
+  // spacing keeps sparse far points, which lskip would drop too.
+  double match_point_spacing_m = 0.0;
   double minimum_score = 0.0;        // accept a scan match only when its score is above this
   double linear_update_m = 1.0;      // process a scan after the robot moved this far ...
   double angular_update_rad = 0.5;   // ... or turned this much (and always the first scan)

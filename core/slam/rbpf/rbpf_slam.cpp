@@ -26,12 +26,16 @@ RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) const {
   const double max_range = std::min(config_.max_range_m, scan.range_max);
   const double usable = std::min(config_.max_urange_m, max_range);
   const std::size_t step = static_cast<std::size_t>(config_.lskip) + 1;
+  const double spacing2 = config_.match_point_spacing_m * config_.match_point_spacing_m;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i) || scan.ranges[i] > max_range) continue;
     const double a = scan.Angle(i);
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
     const double r = scan.ranges[i];
-    if (r <= usable && i % step == 0) {
+    // Matching beams: every (lskip+1)-th, and of those only end points at least
+    // match_point_spacing_m from the previous one kept (scan order).
+    if (r <= usable && i % step == 0 &&
+        (b.match.points.empty() || (dir * r - b.match.points.back()).squaredNorm() >= spacing2)) {
       b.match.points.push_back(dir * r);
       b.match.dirs.push_back(dir);
     }
@@ -133,7 +137,7 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     // Improved proposal (GMapping): sample the motion, then climb to the best match in this map.
     const Pose2 sampled = SampleMotion(p.pose_at_update, motion_since_update_, config_.motion, rng_, extra_xy, extra_theta);
     const MatchResult m = matcher_.Optimize(p.map, sampled * mount, beams.match);
-    if (m.score > config_.minimum_score) {
+      if (m.score > config_.minimum_score) {
       p.pose = m.laser_pose * mount_inv;
     } else {
       p.pose = sampled;

@@ -106,6 +106,19 @@ TEST(RbpfSlam, BeatsOdometryOnASyntheticLoop) {
   ASSERT_TRUE(wall.has_value());
 }
 
+// Thinned matching end points (here to 10 cm, a few hundred of the 1081) still close the loop.
+TEST(RbpfSlam, BeatsOdometryWithThinnedMatchingPoints) {
+  const SimRun run = MakeRun();
+  RbpfConfig c = TestConfig();
+  c.match_point_spacing_m = 0.1;
+  RbpfSlam slam(c);
+  for (std::size_t i = 0; i < run.scans.size(); ++i) slam.AddScan(run.scans[i], Odometry{run.scans[i].stamp_s, run.odom[i], {}});
+  const double odom_err = RmsError(run.odom, run.truth);
+  const double slam_err = RmsError(Poses(slam.Trajectory()), run.truth);
+  EXPECT_LT(slam_err, 0.1) << "odometry " << odom_err;
+  std::printf("synthetic loop, 10 cm point spacing: odometry RMS %.3f m, rbpf RMS %.3f m\n", odom_err, slam_err);
+}
+
 TEST(RbpfSlam, IsDeterministicForASeed) {
   SimRun run = MakeRun(181);
   run.scans.resize(120);

@@ -2,7 +2,11 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+
+#include "core/slam/rbpf/exp_neg.hpp"
 
 namespace mwf::slam::rbpf {
 namespace {
@@ -13,51 +17,65 @@ ScanMatcher::ScanMatcher(const MatcherConfig& config) : config_(config) {
   if (!(config_.sigma > 0) || !(config_.lsigma > 0) || config_.kernel_size < 0 || config_.kernel_size > 10 ||
       !(config_.lstep > 0) || !(config_.astep > 0) || config_.iterations < 0 || config_.iterations > 30)
     throw std::invalid_argument("scan matcher config: sigma, lsigma, lstep, astep must be > 0, kernel_size in [0, 10], iterations in [0, 30]");
+  const int width = 2 * config_.kernel_size + 1;
+  for (int j = 0; j < width * width && j < 64; ++j) kernel_row_of_bit_[static_cast<std::size_t>(j)] = static_cast<std::uint8_t>(j / width);
 }
 
 double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit,
                                    const Eigen::Vector2d& dir) const {
   using grid::kTileBits;
   using grid::kTileSize;
-  const double res = map.resolution();
-  const Eigen::Vector2i c = map.CellOf(hit);
-  const Eigen::Vector2i f = map.CellOf(hit - dir * res);  // one cell back towards the sensor
-  const int k = config_.kernel_size;
-  const float occ = config_.occupied_logodds;
-  const double to_m = res / grid::Tile::kMeanScale;
-  double best = -1.0;
+  const double res = map.resolution(), inv_res = 1.0 / res;
+  // Cells of the end point and of the point one cell back towards the sensor (floor without libm).
+  auto cell = [](double v) {
+    const int i = static_cast<int>(v);
+    return i - (v < i);
+  };
+  const Eigen::Vector2i c(cell(hit.x() * inv_res), cell(hit.y() * inv_res));
+  const Eigen::Vector2i f(cell(hit.x() * inv_res - dir.x()), cell(hit.y() * inv_res - dir.y()));
+  const int k = config_.kernel_size, width = 2 * k + 1;
+  const std::uint32_t width_mask = (std::uint32_t{1} << width) - 1;
+  const double to_m = res * (1.0 / grid::Tile::kMeanScale);
+  double best = std::numeric_limits<double>::infinity();
   // Distance from the end point to the mean of the hits in cell (ix, iy) with index i of tile t.
   auto consider = [&](const grid::Tile& t, std::size_t i, int ix, int iy) {
     double ex = (ix + 0.5) * res - hit.x(), ey = (iy + 0.5) * res - hit.y();
-    if (t.hits[i] > 0) ex += to_m * t.mean_dx[i], ey += to_m * t.mean_dy[i];
-    const double d2 = ex * ex + ey * ey;
-    if (best < 0 || d2 < best) best = d2;
+    const grid::Tile::HitMean& m = t.hits[i];
+    if (m.count > 0) ex += to_m * m.dx, ey += to_m * m.dy;
+    best = std::min(best, ex * ex + ey * ey);
   };
+  auto result = [&best] { return best < std::numeric_limits<double>::infinity() ? best : -1.0; };
   const int lx = c.x() & (kTileSize - 1), ly = c.y() & (kTileSize - 1);
   const int fx = f.x() & (kTileSize - 1), fy = f.y() & (kTileSize - 1);
   auto inside = [k](int l) { return l >= k && l < kTileSize - k; };
-  if ((c.x() >> kTileBits) == (f.x() >> kTileBits) && (c.y() >> kTileBits) == (f.y() >> kTileBits) && inside(lx) &&
-      inside(ly) && inside(fx) && inside(fy)) {
-    // Fast path: both kernels lie in one tile.
+  if (width * width <= 64 && (c.x() >> kTileBits) == (f.x() >> kTileBits) && (c.y() >> kTileBits) == (f.y() >> kTileBits) &&
+      inside(lx) && inside(ly) && inside(fx) && inside(fy)) {
+    // Fast path: both kernels lie in one tile; a kernel row is a bit field of one word, and the
+    // whole kernel one 64-bit mask (row r at bits r·width ..), walked once over its set bits.
     const grid::Tile* t = map.TileOf(c.x(), c.y());
     if (t == nullptr) return -1.0;
-    for (int dy = -k; dy <= k; ++dy)
-      for (int dx = -k; dx <= k; ++dx) {
-        const std::size_t i = static_cast<std::size_t>(((ly + dy) << kTileBits) | (lx + dx));
-        if (t->logodds[i] <= occ) continue;
-        if (config_.free_check && t->logodds[static_cast<std::size_t>(((fy + dy) << kTileBits) | (fx + dx))] > occ) continue;
-        consider(*t, i, c.x() + dx, c.y() + dy);
-      }
-    return best;
+    std::uint64_t valid = 0;
+    for (int r = 0; r < width; ++r) {
+      std::uint64_t bits = (t->occupied[static_cast<std::size_t>(ly - k + r)] >> (lx - k)) & width_mask;
+      if (config_.free_check) bits &= ~(t->occupied[static_cast<std::size_t>(fy - k + r)] >> (fx - k));
+      valid |= bits << (r * width);
+    }
+    for (; valid != 0; valid &= valid - 1) {
+      const int j = __builtin_ctzll(valid);
+      const int r = kernel_row_of_bit_[static_cast<std::size_t>(j)], col = j - r * width;
+      consider(*t, static_cast<std::size_t>(((ly - k + r) << kTileBits) | (lx - k + col)), c.x() - k + col, c.y() - k + r);
+    }
+    return result();
   }
-  for (int dy = -k; dy <= k; ++dy)
-    for (int dx = -k; dx <= k; ++dx) {
-      const int ix = c.x() + dx, iy = c.y() + dy;
-      if (map.LogOdds(ix, iy) <= occ) continue;
-      if (config_.free_check && map.LogOdds(f.x() + dx, f.y() + dy) > occ) continue;
+  for (int dy = -k; dy <= k; ++dy) {
+    std::uint32_t valid = map.OccupiedBits(c.x() - k, c.y() + dy, width);
+    if (config_.free_check) valid &= ~map.OccupiedBits(f.x() - k, f.y() + dy, width);
+    for (; valid != 0; valid &= valid - 1) {
+      const int ix = c.x() - k + __builtin_ctz(valid), iy = c.y() + dy;
       consider(*map.TileOf(ix, iy), static_cast<std::size_t>(grid::TileIndex(ix, iy)), ix, iy);
     }
-  return best;
+  }
+  return result();
 }
 
 double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const {
@@ -70,7 +88,7 @@ double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose,
     const Eigen::Vector2d hit(laser_pose.x + c * p.x() - s * p.y(), laser_pose.y + s * p.x() + c * p.y());
     const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
     const double d2 = NearestSquared(map, hit, dir);
-    if (d2 >= 0) score += std::exp(-d2 * inv_sigma);
+    if (d2 >= 0) score += ExpNeg(d2 * inv_sigma);
   }
   return score;
 }
@@ -87,7 +105,7 @@ ScanLikelihood ScanMatcher::LikelihoodAndScore(const grid::LogOddsGrid& map, con
     const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
     const double d2 = NearestSquared(map, hit, dir);
     if (d2 >= 0) {
-      out.score += std::exp(-d2 / config_.sigma);
+      out.score += ExpNeg(d2 / config_.sigma);
       out.log_likelihood += -d2 / config_.lsigma;
       ++out.matched;
     } else {
@@ -106,26 +124,35 @@ MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& ini
   int refinement = 0, loops = 0;
   double best_score = -1.0;
   // GMapping's loop: try the six unit moves, keep the best; when none improves, halve the steps.
+  // After a move at an unchanged step, the opposite move leads back to the pose just left, whose
+  // score is below the current one, so it is not scored again (moves come in ± pairs: i ^ 1).
+  int last_move = -1;
   do {
     if (best_score >= current_score) {
       ++refinement;
       ldelta *= 0.5;
       adelta *= 0.5;
+      last_move = -1;
     }
     best_score = current_score;
     Pose2 best_local = current;
+    int best_move = -1;
     const std::array<Pose2, 6> moves = {Pose2{ldelta, 0, 0}, Pose2{-ldelta, 0, 0}, Pose2{0, ldelta, 0},
                                         Pose2{0, -ldelta, 0}, Pose2{0, 0, adelta}, Pose2{0, 0, -adelta}};
-    for (const Pose2& m : moves) {
+    for (int i = 0; i < 6; ++i) {
+      if (last_move >= 0 && i == (last_move ^ 1)) continue;
+      const Pose2& m = moves[static_cast<std::size_t>(i)];
       const Pose2 candidate{current.x + m.x, current.y + m.y, WrapAngle(current.theta + m.theta)};
       const double sc = Score(map, candidate, beams);
       ++r.evaluations;
       if (sc > current_score) {
         current_score = sc;
         best_local = candidate;
+        best_move = i;
       }
     }
     current = best_local;
+    last_move = best_move;
   } while ((current_score > best_score || refinement < config_.iterations) && ++loops < kMaxLoops);
   r.laser_pose = current;
   r.score = current_score;

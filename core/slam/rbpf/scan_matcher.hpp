@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/slam/grid/tiled_grid.hpp"
@@ -21,7 +23,6 @@ struct MatcherConfig {
   int iterations = 5;             // number of step halvings (GMapping "iterations")
   double lsigma = 0.075;          // likelihood: -d²/lsigma per beam (GMapping "lsigma")
   double null_likelihood = -0.5;  // per beam with no match, divided by lsigma (GMapping "nullLikelihood")
-  float occupied_logodds = 0.0f;  // a cell is occupied when its log-odds is above this
   // Require the cell one step back along the beam to be unoccupied (GMapping's intent; its code
   // computes that offset in absolute map coordinates, which in effect disables the check).
   bool free_check = true;
@@ -62,6 +63,7 @@ class ScanMatcher {
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
   double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
   MatcherConfig config_;
+  std::array<std::uint8_t, 64> kernel_row_of_bit_{};  // kernel row of bit j of a packed kernel mask
 };
 
 }  // namespace mwf::slam::rbpf

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "core/slam/rbpf/exp_neg.hpp"
 #include "core/slam/rbpf/sim_room_testing.hpp"
+#include "core/types/rng.hpp"
 
 namespace mwf::slam::rbpf {
 namespace {
@@ -85,6 +90,78 @@ TEST_P(RoomMatch, RecoversKnownOffset) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Resolutions, RoomMatch, ::testing::Values(0.05, 0.02));
+
+// The kernel search, written cell by cell from the grid's public accessors: the nearest occupied
+// cell's hit mean whose cell one step back along the beam is not occupied; < 0 when none.
+double ReferenceNearestSquared(const grid::LogOddsGrid& map, const MatcherConfig& mc, const Eigen::Vector2d& hit,
+                               const Eigen::Vector2d& dir) {
+  const double res = map.resolution();
+  const int cx = static_cast<int>(std::floor(hit.x() / res)), cy = static_cast<int>(std::floor(hit.y() / res));
+  const int fx = static_cast<int>(std::floor(hit.x() / res - dir.x()));
+  const int fy = static_cast<int>(std::floor(hit.y() / res - dir.y()));
+  const float occ = map.config().occupied_logodds;
+  double best = -1.0;
+  for (int dy = -mc.kernel_size; dy <= mc.kernel_size; ++dy)
+    for (int dx = -mc.kernel_size; dx <= mc.kernel_size; ++dx) {
+      if (map.LogOdds(cx + dx, cy + dy) <= occ) continue;
+      if (mc.free_check && map.LogOdds(fx + dx, fy + dy) > occ) continue;
+      const double d2 = (map.HitMean(cx + dx, cy + dy) - hit).squaredNorm();
+      if (best < 0 || d2 < best) best = d2;
+    }
+  return best;
+}
+
+// The bit-mask kernel (one tile, packed kernel, or row by row across tile borders) gives the same
+// distance as the cell-by-cell search, for kernel sizes 0-4 with and without the free check.
+TEST(ScanMatcher, KernelSearchEqualsCellByCellSearch) {
+  grid::LogOddsGrid map(Grid(0.05));
+  Rng rng(7, "kernel");
+  for (int i = 0; i < 300; ++i) {  // rays round the corner of four tiles (cell 0 is a tile border)
+    const Eigen::Vector2d o(rng.Uniform(-1.0, 1.0), rng.Uniform(-1.0, 1.0));
+    const Eigen::Vector2d e(rng.Uniform(-4.0, 4.0), rng.Uniform(-4.0, 4.0));
+    map.InsertBeam(o, e, true);
+  }
+  int matched = 0, total = 0;
+  for (int k = 0; k <= 4; ++k)
+    for (bool free_check : {true, false}) {
+      MatcherConfig mc;
+      mc.kernel_size = k;
+      mc.free_check = free_check;
+      const ScanMatcher m(mc);
+      for (int i = 0; i < 4000; ++i) {
+        const Eigen::Vector2d hit(rng.Uniform(-4.0, 4.0), rng.Uniform(-4.0, 4.0));
+        const double a = rng.Uniform(-M_PI, M_PI);
+        MatchBeams b;
+        b.points = {hit};
+        b.dirs = {{std::cos(a), std::sin(a)}};
+        const double ref = ReferenceNearestSquared(map, mc, hit, b.dirs[0]);
+        const ScanLikelihood l = m.LikelihoodAndScore(map, Pose2{}, b);
+        ++total;
+        if (ref < 0) {
+          ASSERT_EQ(l.matched, 0) << "k " << k << " hit " << hit.transpose();
+          continue;
+        }
+        ++matched;
+        ASSERT_EQ(l.matched, 1) << "k " << k << " hit " << hit.transpose();
+        ASSERT_NEAR(l.log_likelihood, -ref / mc.lsigma, 1e-12) << "k " << k << " hit " << hit.transpose();
+        ASSERT_NEAR(m.Score(map, Pose2{}, b), std::exp(-ref / mc.sigma), 1e-12);
+      }
+    }
+  EXPECT_GT(matched, total / 10);  // the map is dense enough that the comparison means something
+}
+
+TEST(ExpNeg, MatchesLibmToTheLastBits) {
+  for (int i = 0; i < 200000; ++i) {
+    const double x = 708.0 * i / 200000.0;
+    const double want = std::exp(-x);
+    ASSERT_LE(std::abs(ExpNeg(x) - want), 2e-15 * want) << "x = " << x;
+  }
+  EXPECT_EQ(ExpNeg(0.0), 1.0);
+  EXPECT_EQ(ExpNeg(708.0), 0.0);  // exp(-708) is 3e-308: below it only subnormals remain
+  EXPECT_EQ(ExpNeg(1e6), 0.0);
+  EXPECT_EQ(ExpNeg(std::numeric_limits<double>::infinity()), 0.0);
+  EXPECT_TRUE(std::isnan(ExpNeg(std::numeric_limits<double>::quiet_NaN())));
+}
 
 TEST(ScanMatcher, RejectsBadConfig) {
   MatcherConfig c;

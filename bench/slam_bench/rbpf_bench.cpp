@@ -80,6 +80,37 @@ BENCHMARK(BM_FilterUpdateSpacing)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecon
 
 BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
 
+// One score evaluation of a 1081-beam scan against a room map at 0.02 m (the hill climber's unit of
+// work, about 70 per particle and update): kernel_size and free_check as arguments.
+void BM_MatcherScore(benchmark::State& state) {
+  const auto room = rbpf::testing::AsymmetricRoom();
+  grid::GridConfig g;
+  grid::LogOddsGrid map(g);
+  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}}) {
+    LaserScan s = rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.IsValid(i)) map.InsertBeam(p.Translation(), p.Transform(s.Point(i)), true);
+  }
+  const Pose2 truth{4.0, 3.8, 0.4};
+  LaserScan s = rbpf::testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0);
+  rbpf::MatchBeams b;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.IsValid(i)) continue;
+    const Eigen::Vector2d d(std::cos(s.Angle(i)), std::sin(s.Angle(i)));
+    b.points.push_back(d * s.ranges[i]);
+    b.dirs.push_back(d);
+  }
+  rbpf::MatcherConfig mc;
+  mc.kernel_size = static_cast<int>(state.range(0));
+  mc.free_check = state.range(1) != 0;
+  rbpf::ScanMatcher m(mc);
+  double x = 0;
+  for (auto _ : state) x += m.Score(map, Pose2{truth.x + 0.001, truth.y, truth.theta}, b);
+  benchmark::DoNotOptimize(x);
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(b.points.size()));
+}
+BENCHMARK(BM_MatcherScore)->Args({1, 1})->Args({1, 0})->Args({2, 1});
+
 void BM_IntelWholeLog(benchmark::State& state) {
   const std::string path = MWF_SHARED_DIR "/data/carmen/intel-corrected.log.gz";
   if (!std::filesystem::exists(path)) {

@@ -21,8 +21,8 @@ ScanMatcher::ScanMatcher(const MatcherConfig& config) : config_(config) {
   for (int j = 0; j < width * width && j < 64; ++j) kernel_row_of_bit_[static_cast<std::size_t>(j)] = static_cast<std::uint8_t>(j / width);
 }
 
-double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit,
-                                   const Eigen::Vector2d& dir) const {
+[[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit,
+                                                                 const Eigen::Vector2d& dir) const {
   using grid::kTileBits;
   using grid::kTileSize;
   const double res = map.resolution(), inv_res = 1.0 / res;

@@ -152,9 +152,11 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
     Tile& t = Writable(SlotFor(tx, ty));
     do {
       const std::size_t i = static_cast<std::size_t>(TileIndex(x, y));
-      const float v = std::max(t.logodds[i] + miss, -clamp);
+      const float before = t.logodds[i];
+      const float v = std::max(before + miss, -clamp);
       t.logodds[i] = v;
-      SetOccupiedBit(t, x, y, v > occ);
+      // A miss only lowers the log-odds, so the bit can only clear; that is rare along a ray.
+      if (before > occ && v <= occ) SetOccupiedBit(t, x, y, false);
       const int e2 = 2 * err;
       if (e2 >= dy) {
         err += dy;

@@ -67,6 +67,17 @@ void BM_FilterUpdateLskip3(benchmark::State& state) {
   c.lskip = 3;
   RunUpdates(state, c);
 }
+// 30 particles matched on 2 threads (the calling one included); map insertion stays on one.
+void BM_FilterUpdateThreads(benchmark::State& state) {
+  rbpf::RbpfConfig c;
+  c.grid.resolution_m = 0.02;
+  c.linear_update_m = 0.0;
+  c.angular_update_rad = 0.0;
+  c.threads = static_cast<int>(state.range(0));
+  RunUpdates(state, c);
+}
+BENCHMARK(BM_FilterUpdateThreads)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(200)->UseRealTime();
+
 // 30 particles with the matching end points thinned to match_point_spacing_m (mm as argument).
 void BM_FilterUpdateSpacing(benchmark::State& state) {
   rbpf::RbpfConfig c;

@@ -30,6 +30,7 @@ void CheckRbpfConfig(const RbpfConfig& c) {
        "motion.srr, srt, str, stt must be >= 0");
   Need(Finite(c.ogain) && c.ogain > 0, "ogain must be > 0");
   Need(c.lskip >= 0 && c.lskip <= 1000, "lskip must be in [0, 1000]");
+  Need(c.threads >= 1 && c.threads <= 256, "threads must be in [1, 256]");
   Need(Finite(c.match_point_spacing_m) && c.match_point_spacing_m >= 0, "match_point_spacing_m must be >= 0");
   Need(Finite(c.minimum_score), "minimum_score must be finite");
   Need(Finite(c.linear_update_m) && c.linear_update_m >= 0, "linear_update_m must be >= 0");
@@ -115,6 +116,7 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
   non_negative(r, "jump_sigma_theta_rad", c.jump_sigma_theta_rad);
   non_negative(r, "missing_sigma_xy_m", c.missing_sigma_xy_m);
   non_negative(r, "missing_sigma_theta_rad", c.missing_sigma_theta_rad);
+  if (r.Optional("threads", c.threads)) r.Expect(c.threads >= 1 && c.threads <= 256, "threads", "a whole number in [1, 256]");
   r.Optional("seed", c.seed);
   r.Finish();
   CheckRbpfConfig(c);

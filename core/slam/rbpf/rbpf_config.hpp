@@ -40,6 +40,9 @@ struct RbpfConfig {
   double jump_sigma_theta_rad = 0.3;
   double missing_sigma_xy_m = 0.2;
   double missing_sigma_theta_rad = 0.1;
+  // Threads that scan-match the particles of an update (the calling thread included). The result
+  // is the same for any number; map insertion stays on the calling thread.
+  int threads = 1;
   std::uint64_t seed = 1;            // random streams derive from (seed, "rbpf")
 };
 

@@ -24,6 +24,7 @@ TEST(RbpfConfig, DefaultsAreGMappings) {
   EXPECT_DOUBLE_EQ(c.ogain, 3.0);
   EXPECT_EQ(c.lskip, 0);
   EXPECT_DOUBLE_EQ(c.match_point_spacing_m, 0.0);  // every beam, as GMapping
+  EXPECT_EQ(c.threads, 1);
   EXPECT_DOUBLE_EQ(c.motion.srr, 0.1);
   EXPECT_DOUBLE_EQ(c.motion.srt, 0.2);
   EXPECT_DOUBLE_EQ(c.motion.str, 0.1);
@@ -38,7 +39,8 @@ TEST(RbpfConfig, ReadsNestedKeys) {
   const RbpfConfig c = Load(
       "particles: 12\ngrid: {resolution_m: 0.05, max_memory_mb: 64}\nmatcher: {sigma: 0.1, iterations: 3}\n"
       "motion: {srr: 0.05}\nlaser_pose_on_base: [0.2, 0.0, 0.1]\nlinear_update_m: 0.5\nseed: 9\n"
-      "match_point_spacing_m: 0.04\n");
+      "match_point_spacing_m: 0.04\nthreads: 4\n");
+  EXPECT_EQ(c.threads, 4);
   EXPECT_DOUBLE_EQ(c.match_point_spacing_m, 0.04);
   EXPECT_EQ(c.particles, 12);
   EXPECT_DOUBLE_EQ(c.grid.resolution_m, 0.05);
@@ -70,6 +72,7 @@ TEST(RbpfConfig, ErrorsNameFileLineAndKey) {
   EXPECT_THROW(Load("particles: 0\n"), config::ConfigError);
   EXPECT_THROW(Load("grid: {resolution_m: abc}\n"), config::ConfigError);
   EXPECT_THROW(Load("match_point_spacing_m: -0.01\n"), config::ConfigError);
+  EXPECT_THROW(Load("threads: 0\n"), config::ConfigError);
   EXPECT_THROW(Load("grid: {occupied_logodds: 6}\n"), config::ConfigError);
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 #include "core/slam/rbpf/motion_model.hpp"
 #include "core/slam/rbpf/resampling.hpp"
@@ -127,25 +129,64 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
   AppendPaths(scan.stamp_s);
 }
 
+void RbpfSlam::ForEachParticle(std::size_t n, const std::function<void(std::size_t)>& work) const {
+  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(config_.threads), n);
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) work(i);
+    return;
+  }
+  // Contiguous chunks; chunk 0 runs on the calling thread. The first exception is rethrown after
+  // every thread has finished.
+  std::vector<std::exception_ptr> errors(threads);
+  auto run_chunk = [&](std::size_t t) {
+    try {
+      for (std::size_t i = t * n / threads; i < (t + 1) * n / threads; ++i) work(i);
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(threads - 1);
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(run_chunk, t);
+  run_chunk(0);
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_theta) {
   ++counters_.processed;
   const Pose2& mount = config_.laser_pose_on_base;
   const Pose2 mount_inv = mount.Inverse();
+  // Improved proposal (GMapping): sample each particle's motion, then climb to the best match in
+  // its own map. The samples are drawn first, in particle order, so the random stream and hence the
+  // result do not depend on how many threads then match the particles (each reads only its map).
+  const std::size_t n = particles_.size();
+  std::vector<Pose2> sampled(n);
+  for (std::size_t i = 0; i < n; ++i)
+    sampled[i] = SampleMotion(particles_[i].pose_at_update, motion_since_update_, config_.motion, rng_, extra_xy, extra_theta);
+  struct Outcome {
+    Pose2 pose;
+    double log_likelihood = 0.0;
+    bool rejected = false;
+  };
+  std::vector<Outcome> outcomes(n);
+  ForEachParticle(n, [&](std::size_t i) {
+    const Particle& p = particles_[i];
+    const MatchResult m = matcher_.Optimize(p.map, sampled[i] * mount, beams.match);
+    Outcome& o = outcomes[i];
+    o.rejected = !(m.score > config_.minimum_score);
+    o.pose = o.rejected ? sampled[i] : m.laser_pose * mount_inv;
+    o.log_likelihood = matcher_.LikelihoodAndScore(p.map, o.pose * mount, beams.match).log_likelihood;
+  });
   std::vector<double> log_weights;
-  log_weights.reserve(particles_.size());
-  for (Particle& p : particles_) {
-    // Improved proposal (GMapping): sample the motion, then climb to the best match in this map.
-    const Pose2 sampled = SampleMotion(p.pose_at_update, motion_since_update_, config_.motion, rng_, extra_xy, extra_theta);
-    const MatchResult m = matcher_.Optimize(p.map, sampled * mount, beams.match);
-      if (m.score > config_.minimum_score) {
-      p.pose = m.laser_pose * mount_inv;
-    } else {
-      p.pose = sampled;
-      ++counters_.matches_rejected;
-    }
-    const ScanLikelihood l = matcher_.LikelihoodAndScore(p.map, p.pose * mount, beams.match);
-    p.log_weight += l.log_likelihood;
-    p.weight_sum += l.log_likelihood;
+  log_weights.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Particle& p = particles_[i];
+    p.pose = outcomes[i].pose;
+    if (outcomes[i].rejected) ++counters_.matches_rejected;
+    p.log_weight += outcomes[i].log_likelihood;
+    p.weight_sum += outcomes[i].log_likelihood;
     log_weights.push_back(p.log_weight);
   }
   const std::vector<double> w =
@@ -162,6 +203,8 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     }
     particles_ = std::move(next);
   }
+  // Map insertion stays on this thread: particles share tiles copy-on-write, and a tile's sole
+  // owner writes it in place, which must not overlap another grid still cloning it.
   for (Particle& p : particles_) {
     p.pose_at_update = p.pose;
     Insert(p, beams);

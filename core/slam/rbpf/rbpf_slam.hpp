@@ -20,6 +20,7 @@
 // grid::MapMemoryError.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -88,6 +89,8 @@ class RbpfSlam : public Slam {
   Beams PrepareBeams(const LaserScan& scan) const;
   void ProcessScan(const Beams& beams, double extra_xy, double extra_theta);
   void Insert(Particle& p, const Beams& beams) const;
+  // Calls work(i) for i in [0, n), on config_.threads threads (the calling one included).
+  void ForEachParticle(std::size_t n, const std::function<void(std::size_t)>& work) const;
   void AppendPaths(double stamp_s);
 
   RbpfConfig config_;

@@ -140,6 +140,32 @@ TEST(RbpfSlam, IsDeterministicForASeed) {
   EXPECT_TRUE(differs);
 }
 
+// Matching the particles on 2 or 3 threads gives bit for bit the trajectory and map of 1 thread.
+TEST(RbpfSlam, ThreadCountDoesNotChangeTheResult) {
+  SimRun run = MakeRun(181);
+  run.scans.resize(120);
+  auto go = [&run](int threads) {
+    RbpfConfig c = TestConfig();
+    c.threads = threads;
+    RbpfSlam slam(c);
+    for (std::size_t i = 0; i < run.scans.size(); ++i) slam.AddScan(run.scans[i], Odometry{0, run.odom[i], {}});
+    return std::make_pair(Poses(slam.Trajectory()), slam.Map());
+  };
+  const auto one = go(1);
+  for (int threads : {2, 3}) {
+    const auto many = go(threads);
+    ASSERT_EQ(many.first.size(), one.first.size());
+    for (std::size_t i = 0; i < one.first.size(); ++i) {
+      ASSERT_EQ(many.first[i].x, one.first[i].x) << threads << " threads, pose " << i;
+      ASSERT_EQ(many.first[i].y, one.first[i].y) << threads << " threads, pose " << i;
+      ASSERT_EQ(many.first[i].theta, one.first[i].theta) << threads << " threads, pose " << i;
+    }
+    ASSERT_EQ(many.second.width, one.second.width);
+    ASSERT_EQ(many.second.height, one.second.height);
+    EXPECT_TRUE(many.second.cells == one.second.cells) << threads << " threads";
+  }
+}
+
 TEST(RbpfSlam, SkipsAndCountsBadScans) {
   const SimRun run = MakeRun(181);
   RbpfSlam slam(TestConfig());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <system_error>
 #include <thread>
 
 #include "core/slam/rbpf/motion_model.hpp"
@@ -147,7 +148,13 @@ void RbpfSlam::ForEachParticle(std::size_t n, const std::function<void(std::size
   };
   std::vector<std::thread> pool;
   pool.reserve(threads - 1);
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(run_chunk, t);
+  for (std::size_t t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(run_chunk, t);
+    } catch (const std::system_error&) {
+      run_chunk(t);  // no thread to be had (resource limits): this chunk runs here
+    }
+  }
   run_chunk(0);
   for (std::thread& th : pool) th.join();
   for (const std::exception_ptr& e : errors)
@@ -164,7 +171,8 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
   const std::size_t n = particles_.size();
   std::vector<Pose2> sampled(n);
   for (std::size_t i = 0; i < n; ++i)
-    sampled[i] = SampleMotion(particles_[i].pose_at_update, motion_since_update_, config_.motion, rng_, extra_xy, extra_theta);
+    sampled[i] =
+        SampleMotion(particles_[i].pose_at_update, motion_since_update_, config_.motion, rng_, extra_xy, extra_theta);
   struct Outcome {
     Pose2 pose;
     double log_likelihood = 0.0;

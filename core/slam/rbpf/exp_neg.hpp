@@ -4,8 +4,9 @@
 // hot path. Method (table-driven, as libm implementations do): -x·log2 e = m + j/64 + r with
 // integers m, j ∈ [0, 64) and |r| ≤ 1/128, so exp(-x) = 2^m · 2^(j/64) · e^g with g = r·ln2
 // computed from x without cancellation (Cody-Waite split of ln 2); 2^(j/64) comes from a 64-entry
-// table and e^g (|g| ≤ ln2/128) from its Taylor series to degree 5 (truncation < 1e-16). Pure arithmetic in the default rounding mode: the same input gives the same
-// output on every run of a build.
+// table and e^g (|g| ≤ ln2/128) from its Taylor series to degree 5 (truncation < 1e-16).
+// Pure arithmetic in the default rounding mode: the same input gives the same output on every run
+// of a build.
 #pragma once
 
 #include <array>

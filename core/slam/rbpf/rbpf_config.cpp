@@ -116,7 +116,8 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
   non_negative(r, "jump_sigma_theta_rad", c.jump_sigma_theta_rad);
   non_negative(r, "missing_sigma_xy_m", c.missing_sigma_xy_m);
   non_negative(r, "missing_sigma_theta_rad", c.missing_sigma_theta_rad);
-  if (r.Optional("threads", c.threads)) r.Expect(c.threads >= 1 && c.threads <= 256, "threads", "a whole number in [1, 256]");
+  if (r.Optional("threads", c.threads))
+    r.Expect(c.threads >= 1 && c.threads <= 256, "threads", "a whole number in [1, 256]");
   r.Optional("seed", c.seed);
   r.Finish();
   CheckRbpfConfig(c);

@@ -17,11 +17,10 @@ ScanMatcher::ScanMatcher(const MatcherConfig& config) : config_(config) {
   if (!(config_.sigma > 0) || !(config_.lsigma > 0) || config_.kernel_size < 0 || config_.kernel_size > 10 ||
       !(config_.lstep > 0) || !(config_.astep > 0) || config_.iterations < 0 || config_.iterations > 30)
     throw std::invalid_argument("scan matcher config: sigma, lsigma, lstep, astep must be > 0, kernel_size in [0, 10], iterations in [0, 30]");
-  const int width = 2 * config_.kernel_size + 1;
-  for (int j = 0; j < width * width && j < 64; ++j) kernel_row_of_bit_[static_cast<std::size_t>(j)] = static_cast<std::uint8_t>(j / width);
 }
 
-[[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit,
+[[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map,
+                                                                 const Eigen::Vector2d& hit,
                                                                  const Eigen::Vector2d& dir) const {
   using grid::kTileBits;
   using grid::kTileSize;
@@ -48,22 +47,18 @@ ScanMatcher::ScanMatcher(const MatcherConfig& config) : config_(config) {
   const int lx = c.x() & (kTileSize - 1), ly = c.y() & (kTileSize - 1);
   const int fx = f.x() & (kTileSize - 1), fy = f.y() & (kTileSize - 1);
   auto inside = [k](int l) { return l >= k && l < kTileSize - k; };
-  if (width * width <= 64 && (c.x() >> kTileBits) == (f.x() >> kTileBits) && (c.y() >> kTileBits) == (f.y() >> kTileBits) &&
-      inside(lx) && inside(ly) && inside(fx) && inside(fy)) {
-    // Fast path: both kernels lie in one tile; a kernel row is a bit field of one word, and the
-    // whole kernel one 64-bit mask (row r at bits r·width ..), walked once over its set bits.
+  if ((c.x() >> kTileBits) == (f.x() >> kTileBits) && (c.y() >> kTileBits) == (f.y() >> kTileBits) && inside(lx) &&
+      inside(ly) && inside(fx) && inside(fy)) {
+    // Fast path: both kernels lie in one tile; a kernel row is a bit field of one word.
     const grid::Tile* t = map.TileOf(c.x(), c.y());
     if (t == nullptr) return -1.0;
-    std::uint64_t valid = 0;
-    for (int r = 0; r < width; ++r) {
-      std::uint64_t bits = (t->occupied[static_cast<std::size_t>(ly - k + r)] >> (lx - k)) & width_mask;
-      if (config_.free_check) bits &= ~(t->occupied[static_cast<std::size_t>(fy - k + r)] >> (fx - k));
-      valid |= bits << (r * width);
-    }
-    for (; valid != 0; valid &= valid - 1) {
-      const int j = __builtin_ctzll(valid);
-      const int r = kernel_row_of_bit_[static_cast<std::size_t>(j)], col = j - r * width;
-      consider(*t, static_cast<std::size_t>(((ly - k + r) << kTileBits) | (lx - k + col)), c.x() - k + col, c.y() - k + r);
+    for (int dy = -k; dy <= k; ++dy) {
+      std::uint64_t valid = (t->occupied[static_cast<std::size_t>(ly + dy)] >> (lx - k)) & width_mask;
+      if (config_.free_check) valid &= ~(t->occupied[static_cast<std::size_t>(fy + dy)] >> (fx - k));
+      for (; valid != 0; valid &= valid - 1) {
+        const int col = __builtin_ctzll(valid);
+        consider(*t, static_cast<std::size_t>(((ly + dy) << kTileBits) | (lx - k + col)), c.x() - k + col, c.y() + dy);
+      }
     }
     return result();
   }

@@ -6,8 +6,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
-#include <cstdint>
 #include <vector>
 
 #include "core/slam/grid/tiled_grid.hpp"
@@ -63,7 +61,6 @@ class ScanMatcher {
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
   double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
   MatcherConfig config_;
-  std::array<std::uint8_t, 64> kernel_row_of_bit_{};  // kernel row of bit j of a packed kernel mask
 };
 
 }  // namespace mwf::slam::rbpf

@@ -46,13 +46,19 @@ std::unique_ptr<rbpf::RbpfSlam> RunUpdates(benchmark::State& state, const rbpf::
   return slam;
 }
 
-// Every scan is a processed update (linear_update 0): the time per AddScan is the filter update.
-void BM_FilterUpdate(benchmark::State& state) {
+// Defaults (30 particles) at 0.02 m with every scan a processed update (linear and angular update
+// 0), so the time per AddScan is the filter update.
+rbpf::RbpfConfig EveryScanUpdates() {
   rbpf::RbpfConfig c;
-  c.particles = static_cast<int>(state.range(0));
   c.grid.resolution_m = 0.02;
   c.linear_update_m = 0.0;
   c.angular_update_rad = 0.0;
+  return c;
+}
+
+void BM_FilterUpdate(benchmark::State& state) {
+  rbpf::RbpfConfig c = EveryScanUpdates();
+  c.particles = static_cast<int>(state.range(0));
   const auto slam = RunUpdates(state, c);
   state.counters["live_tiles"] = static_cast<double>(slam->LiveTiles());
 }
@@ -60,19 +66,15 @@ BENCHMARK(BM_FilterUpdate)->Arg(30)->Arg(1)->Unit(benchmark::kMillisecond)->Iter
 
 // The same with lskip = 3 (every 4th beam matched), GMapping's knob for dense scanners.
 void BM_FilterUpdateLskip3(benchmark::State& state) {
-  rbpf::RbpfConfig c;
-  c.grid.resolution_m = 0.02;
-  c.linear_update_m = 0.0;
-  c.angular_update_rad = 0.0;
+  rbpf::RbpfConfig c = EveryScanUpdates();
   c.lskip = 3;
   RunUpdates(state, c);
 }
+BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
+
 // 30 particles matched on 2 threads (the calling one included); map insertion stays on one.
 void BM_FilterUpdateThreads(benchmark::State& state) {
-  rbpf::RbpfConfig c;
-  c.grid.resolution_m = 0.02;
-  c.linear_update_m = 0.0;
-  c.angular_update_rad = 0.0;
+  rbpf::RbpfConfig c = EveryScanUpdates();
   c.threads = static_cast<int>(state.range(0));
   RunUpdates(state, c);
 }
@@ -80,16 +82,11 @@ BENCHMARK(BM_FilterUpdateThreads)->Arg(2)->Unit(benchmark::kMillisecond)->Iterat
 
 // 30 particles with the matching end points thinned to match_point_spacing_m (mm as argument).
 void BM_FilterUpdateSpacing(benchmark::State& state) {
-  rbpf::RbpfConfig c;
-  c.grid.resolution_m = 0.02;
-  c.linear_update_m = 0.0;
-  c.angular_update_rad = 0.0;
+  rbpf::RbpfConfig c = EveryScanUpdates();
   c.match_point_spacing_m = static_cast<double>(state.range(0)) / 1000.0;
   RunUpdates(state, c);
 }
 BENCHMARK(BM_FilterUpdateSpacing)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(200);
-
-BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
 
 // One score evaluation of a 1081-beam scan against a room map at 0.02 m (the hill climber's unit of
 // work, about 70 per particle and update): kernel_size and free_check as arguments.
@@ -97,20 +94,11 @@ void BM_MatcherScore(benchmark::State& state) {
   const auto room = rbpf::testing::AsymmetricRoom();
   grid::GridConfig g;
   grid::LogOddsGrid map(g);
-  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}}) {
-    LaserScan s = rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0);
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (s.IsValid(i)) map.InsertBeam(p.Translation(), p.Transform(s.Point(i)), true);
-  }
+  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}})
+    rbpf::testing::InsertScan(map, rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0), p);
   const Pose2 truth{4.0, 3.8, 0.4};
-  LaserScan s = rbpf::testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0);
-  rbpf::MatchBeams b;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!s.IsValid(i)) continue;
-    const Eigen::Vector2d d(std::cos(s.Angle(i)), std::sin(s.Angle(i)));
-    b.points.push_back(d * s.ranges[i]);
-    b.dirs.push_back(d);
-  }
+  const rbpf::MatchBeams b =
+      rbpf::testing::BeamsOf(rbpf::testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0));
   rbpf::MatcherConfig mc;
   mc.kernel_size = static_cast<int>(state.range(0));
   mc.free_check = state.range(1) != 0;

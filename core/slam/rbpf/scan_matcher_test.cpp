@@ -18,21 +18,8 @@ grid::GridConfig Grid(double res) {
   return g;
 }
 
-MatchBeams BeamsOf(const LaserScan& s) {
-  MatchBeams b;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!s.IsValid(i)) continue;
-    const Eigen::Vector2d d(std::cos(s.Angle(i)), std::sin(s.Angle(i)));
-    b.points.push_back(d * s.ranges[i]);
-    b.dirs.push_back(d);
-  }
-  return b;
-}
-
-void InsertScan(grid::LogOddsGrid& map, const LaserScan& s, const Pose2& laser) {
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.IsValid(i)) map.InsertBeam(laser.Translation(), laser.Transform(s.Point(i)), true);
-}
+using testing::BeamsOf;
+using testing::InsertScan;
 
 TEST(ScanMatcher, ScoresOneCellExactly) {
   grid::LogOddsGrid map(Grid(0.1));

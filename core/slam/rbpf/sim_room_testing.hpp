@@ -2,8 +2,11 @@
 // odometry path, for the RBPF tests and benchmarks. Not used by the filter itself.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
+#include "core/slam/grid/tiled_grid.hpp"
+#include "core/slam/rbpf/scan_matcher.hpp"
 #include "core/slam/testing/segment_world.hpp"
 
 namespace mwf::slam::rbpf::testing {
@@ -23,6 +26,24 @@ inline std::vector<Segment> AsymmetricRoom() {
     for (std::size_t i = 0; i < poly->size(); ++i) s.push_back({(*poly)[i], (*poly)[(i + 1) % poly->size()]});
   s.push_back({{1.0, 6.0}, {2.5, 7.0}});  // a slanted shelf
   return s;
+}
+
+// Every valid beam of `s` as matcher input (end points and unit directions in the laser frame).
+inline MatchBeams BeamsOf(const LaserScan& s) {
+  MatchBeams b;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.IsValid(i)) continue;
+    const Eigen::Vector2d d(std::cos(s.Angle(i)), std::sin(s.Angle(i)));
+    b.points.push_back(d * s.ranges[i]);
+    b.dirs.push_back(d);
+  }
+  return b;
+}
+
+// Inserts every valid beam of `s`, taken at laser pose `laser`, as a hit.
+inline void InsertScan(grid::LogOddsGrid& map, const LaserScan& s, const Pose2& laser) {
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.IsValid(i)) map.InsertBeam(laser.Translation(), laser.Transform(s.Point(i)), true);
 }
 
 }  // namespace mwf::slam::rbpf::testing

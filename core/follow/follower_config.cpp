@@ -60,6 +60,8 @@ void LoadFollowerConfig(config::MapReader& r, FollowerConfig& c) {
   }
   t.Optional("max_select_range", c.target.max_select_range_m);
   t.Expect(c.target.max_select_range_m > 0, "max_select_range", "a positive distance in metres");
+  t.Optional("select_settle", c.target.select_settle_s);
+  t.Expect(c.target.select_settle_s >= 0, "select_settle", "a non-negative time in seconds");
   t.Optional("reacquire_gate", c.target.reacquire_gate_m);
   t.Expect(c.target.reacquire_gate_m > 0, "reacquire_gate", "a positive distance in metres");
   t.Optional("reacquire_gate_growth", c.target.reacquire_gate_growth_mps);

@@ -7,24 +7,28 @@
 
 namespace mwf::follow {
 
+std::optional<double> TargetSelector::SelectionCost(const Pose2& robot, const PersonTrack& p) const {
+  const Eigen::Vector2d rel = robot.Inverse().Transform(p.position);
+  const double range = rel.norm();
+  if (c_.mode == SelectionMode::kGivenPosition) {
+    const double d = (p.position - c_.given_position).norm();
+    if (d > c_.given_radius_m) return std::nullopt;
+    return d;
+  }
+  if (range > c_.max_select_range_m) return std::nullopt;
+  if (c_.mode == SelectionMode::kClosestInFront && std::abs(std::atan2(rel.y(), rel.x())) > c_.front_half_angle_rad)
+    return std::nullopt;
+  return range;
+}
+
 std::optional<PersonTrack> TargetSelector::SelectInitial(const Pose2& robot,
                                                          const std::vector<PersonTrack>& people) const {
   std::optional<PersonTrack> best;
   double best_d = std::numeric_limits<double>::infinity();
   for (const PersonTrack& p : people) {
-    const Eigen::Vector2d rel = robot.Inverse().Transform(p.position);
-    const double range = rel.norm();
-    double d = range;
-    if (c_.mode == SelectionMode::kGivenPosition) {
-      d = (p.position - c_.given_position).norm();
-      if (d > c_.given_radius_m) continue;
-    } else {
-      if (range > c_.max_select_range_m) continue;
-      if (c_.mode == SelectionMode::kClosestInFront && std::abs(std::atan2(rel.y(), rel.x())) > c_.front_half_angle_rad)
-        continue;
-    }
-    if (d < best_d) {
-      best_d = d;
+    const std::optional<double> d = SelectionCost(robot, p);
+    if (d && *d < best_d) {
+      best_d = *d;
       best = p;
     }
   }
@@ -79,7 +83,31 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
     if (!p) return std::nullopt;
     ev << "selected person " << p->id << " as target";
     event_ = ev.str();
+    selected_s_ = now_s;
     return take(*p);
+  }
+  // Settling: people who set off together are confirmed a few scans apart, so for select_settle_s
+  // after the choice a person confirmed since then who is better by the selection rule takes the
+  // target's place; anyone tracked at the choice never does, nor anyone once the target is gone.
+  const auto target = std::find_if(people.begin(), people.end(), [&](const PersonTrack& p) { return id_ && p.id == *id_; });
+  if (state_ == TargetState::kTracking && now_s - selected_s_ < c_.select_settle_s && target != people.end()) {
+    const std::optional<double> target_cost = SelectionCost(robot_in_odom, *target);
+    const PersonTrack* better = nullptr;
+    double better_cost = target_cost ? *target_cost : std::numeric_limits<double>::infinity();
+    for (const PersonTrack& p : people) {
+      if (first_seen_.at(p.id).stamp_s <= selected_s_) continue;
+      const std::optional<double> d = SelectionCost(robot_in_odom, p);
+      if (d && *d < better_cost) {
+        better_cost = *d;
+        better = &p;
+      }
+    }
+    if (better != nullptr) {
+      ev << "selected person " << better->id << " as target instead of " << *id_ << " (confirmed "
+         << now_s - selected_s_ << " s after the choice, closer)";
+      event_ = ev.str();
+      return take(*better);
+    }
   }
   // Same id still tracked: keep it, whatever else is near.
   for (const PersonTrack& p : people)

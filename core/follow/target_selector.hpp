@@ -30,6 +30,10 @@ struct TargetSelectorConfig {
   double front_half_angle_rad = 1.0472;  // 60°: "in front" for kClosestInFront
   Eigen::Vector2d given_position = Eigen::Vector2d::Zero();  // kGivenPosition, odometry frame
   double given_radius_m = 1.0;           // kGivenPosition: accept the closest person within this
+  double select_settle_s = 1.0;          // for this long after the first choice, a person confirmed
+                                         // since then who is closer (by the mode's measure) is chosen
+                                         // instead: people who set off together are confirmed a few
+                                         // scans apart (0 = keep the first choice)
   double reacquire_gate_m = 0.8;         // a candidate must be this close to the predicted position...
   double reacquire_gate_growth_mps = 0.3;  // ...a gate that widens this much per second lost
   double reacquire_timeout_s = 4.0;      // after this the gate stops growing (and the follower stops
@@ -85,6 +89,9 @@ class TargetSelector {
 
  private:
   std::optional<PersonTrack> SelectInitial(const Pose2& robot, const std::vector<PersonTrack>& people) const;
+  // The selection rule's measure of p (range, or distance to the given position; lower is better),
+  // or nullopt when p may not be selected (too far, behind, away from the given position).
+  std::optional<double> SelectionCost(const Pose2& robot, const PersonTrack& p) const;
 
   TargetSelectorConfig c_;
   TargetState state_ = TargetState::kNone;
@@ -94,6 +101,7 @@ class TargetSelector {
   std::deque<std::pair<double, Eigen::Vector2d>> history_;  // target positions over heading_window_s
   Eigen::Vector2d heading_ = Eigen::Vector2d::Zero();        // unit heading at the loss, zero if unknown
   double last_seen_s_ = 0.0;
+  double selected_s_ = 0.0;  // time of the first choice
   int reacquisitions_ = 0;
   std::string event_;
   struct FirstSeen {

@@ -38,8 +38,35 @@ TEST(TargetSelector, ClosestModeAndGivenPosition) {
 TEST(TargetSelector, KeepsIdEvenWhenAnotherPersonIsCloser) {
   TargetSelector s;
   s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0)});
-  const auto t = s.Update(0.1, Pose2{}, {P(1, 2.5, 0.0), P(7, 1.0, 0.0)});
+  s.Update(1.1, Pose2{}, {P(1, 2.2, 0.0)});  // past select_settle_s: the choice is final
+  const auto t = s.Update(1.2, Pose2{}, {P(1, 2.5, 0.0), P(7, 1.0, 0.0)});
   EXPECT_EQ(t->id, 1u);
+}
+
+// Two people set off together in front of the robot; the farther one is confirmed first (0.2 s
+// earlier, as in a paper-style 2-people start). Within select_settle_s the closer one is chosen.
+TEST(TargetSelector, ChoosesTheCloserPersonConfirmedJustAfterTheFirstChoice) {
+  TargetSelector s;
+  EXPECT_EQ(s.Update(2.15, Pose2{}, {P(1, 3.05, 0.54)})->id, 1u);
+  const auto t = s.Update(2.35, Pose2{}, {P(1, 3.10, 0.54), P(2, 2.31, 0.0)});
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->id, 2u);
+  EXPECT_NE(s.event().find("instead of 1"), std::string::npos) << s.event();
+  // Settled: the first person, now closer, does not take the target back.
+  EXPECT_EQ(s.Update(3.0, Pose2{}, {P(1, 1.5, 0.3), P(2, 2.4, 0.0)})->id, 2u);
+}
+
+TEST(TargetSelector, SettlingNeverTakesAPersonTrackedAtTheChoiceOrOneBehind) {
+  TargetSelector s;
+  // Person 3 is closer but behind the robot, person 2 was tracked at the choice (then farther).
+  EXPECT_EQ(s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0), P(2, 2.6, 0.5)})->id, 1u);
+  EXPECT_EQ(s.Update(0.3, Pose2{}, {P(1, 2.1, 0.0), P(2, 1.2, 0.5), P(3, -0.8, 0.0)})->id, 1u);
+  // With select_settle_s = 0 the first choice is kept even against a new, closer person.
+  TargetSelectorConfig c;
+  c.select_settle_s = 0.0;
+  TargetSelector first(c);
+  first.Update(0.0, Pose2{}, {P(1, 3.0, 0.5)});
+  EXPECT_EQ(first.Update(0.2, Pose2{}, {P(1, 3.0, 0.5), P(2, 2.0, 0.0)})->id, 1u);
 }
 
 TEST(TargetSelector, ReacquiresOnlyNearPrediction) {

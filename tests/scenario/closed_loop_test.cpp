@@ -90,6 +90,23 @@ TEST(ClosedLoop, ScanDropoutStopsThenResumes) {
   }
 }
 
+// The paper's 2-people start: leader and colleague set off together and the farther colleague is
+// confirmed first. The selector's settling (select_settle_s) moves the choice to the closer leader
+// within a fraction of a second; the robot then follows the leader for the whole route.
+TEST(ClosedLoop, TwoPeopleSettingOffTogetherTheCloserIsFollowed) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    ResolvedRun run = Resolve("corridor_2_people_abreast.yaml", "none");
+    run.seed = seed;
+    const RunResult r = RunScenario(run, {}, Clock);
+    const FollowMetrics& f = r.metrics->follow();
+    EXPECT_TRUE(HasEvent(f, "instead of")) << "seed " << seed;
+    EXPECT_EQ(f.wrong_person_switches, 1) << "seed " << seed;  // the first choice, corrected
+    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << "seed " << seed;
+    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << "seed " << seed;
+    EXPECT_TRUE(r.route_completed) << "seed " << seed << ": " << r.termination;
+  }
+}
+
 // No person in view: the follower waits where it is, and the run ends with an honest metrics file.
 TEST(ClosedLoop, NoPersonInViewRobotWaitsInPlace) {
   // The leader stands round the corner of the L corridor, out of sight, and never walks.

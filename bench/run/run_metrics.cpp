@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "sim/scenario/geometry_query.hpp"
@@ -64,6 +65,13 @@ void RunMetrics::OnScan(const sim::ScanFrame& frame, const pipeline::ScanResult&
     if (is_person[i] && id >= 1 && static_cast<std::size_t>(id) < person_seen.size()) person_seen[id] = true;
   }
   filter_ += filter::ScoreFilter(frame.scan, result.filtered.removed, is_person);
+  for (std::size_t b = 0; b < kRecallBandsM.size(); ++b) {
+    const double lo = kRecallBandsM[b], hi = b + 1 < kRecallBandsM.size() ? kRecallBandsM[b + 1] : HUGE_VAL;
+    LaserScan banded = frame.scan;
+    for (std::size_t i = 0; i < banded.ranges.size(); ++i)
+      if (!(banded.ranges[i] >= lo && banded.ranges[i] < hi)) banded.ranges[i] = std::numeric_limits<float>::quiet_NaN();  // not counted
+    filter_by_range_[b] += filter::ScoreFilter(banded, result.filtered.removed, is_person);
+  }
   if (const agents::PersonState* leader = Leader(frame.truth)) {
     const bool seen = leader->id >= 1 && static_cast<std::size_t>(leader->id) < person_seen.size() && person_seen[leader->id];
     if (seen) {
@@ -166,7 +174,17 @@ std::string RunMetrics::FilterJson() const {
   std::ostringstream s;
   s << "{\"precision\": " << filter_.Precision() << ", \"recall\": " << filter_.Recall()
     << ", \"true_positives\": " << filter_.true_positives << ", \"false_positives\": " << filter_.false_positives
-    << ", \"false_negatives\": " << filter_.false_negatives << ", \"true_negatives\": " << filter_.true_negatives << "}";
+    << ", \"false_negatives\": " << filter_.false_negatives << ", \"true_negatives\": " << filter_.true_negatives
+    << ", \"by_range\": [";
+  for (std::size_t b = 0; b < kRecallBandsM.size(); ++b) {
+    const filter::FilterScore& f = filter_by_range_[b];
+    s << (b ? ", " : "") << "{\"from_m\": " << kRecallBandsM[b] << ", \"to_m\": ";
+    if (b + 1 < kRecallBandsM.size()) s << kRecallBandsM[b + 1];
+    else s << "null";
+    s << ", \"person_points\": " << f.true_positives + f.false_negatives << ", \"precision\": " << f.Precision()
+      << ", \"recall\": " << f.Recall() << "}";
+  }
+  s << "]}";
   return s.str();
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,10 @@ class RunMetrics {
   void Finish(const sim::GroundTruth& truth, bool route_completed, int reacquisitions);
 
   const filter::FilterScore& filter_score() const { return filter_; }
+  // The filter score of the beams whose range falls in each of kRecallBandsM ([lo, next lo); the
+  // last band is open), so a low recall can be traced to near or far people.
+  static constexpr std::array<double, 4> kRecallBandsM = {0.0, 3.0, 6.0, 10.0};
+  const std::array<filter::FilterScore, 4>& filter_by_range() const { return filter_by_range_; }
   const eval_tracking::ClearMotResult& mot() const { return mot_.Result(); }
   const FollowMetrics& follow() const { return follow_; }
   // The JSON objects of metrics.json: "filter", "tracking", "following".
@@ -70,6 +75,7 @@ class RunMetrics {
   const world::Geometry& geometry_;
   double length_m_, width_m_;
   filter::FilterScore filter_;
+  std::array<filter::FilterScore, 4> filter_by_range_;
   eval_tracking::ClearMot mot_;
   FollowMetrics follow_;
   std::optional<sim::GroundTruth> prev_truth_;

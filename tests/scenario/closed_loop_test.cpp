@@ -42,6 +42,15 @@ TEST(ClosedLoop, CorridorTwoPeopleFollowingCompletesSafely) {
   // People filter point precision and recall (issue acceptance: >= 0.95 each).
   EXPECT_GE(r.metrics->filter_score().Precision(), 0.95);
   EXPECT_GE(r.metrics->filter_score().Recall(), 0.95);
+  // The range bands of metrics.json partition the scored beams; most person points are near.
+  std::size_t tp = 0, fn = 0, fp = 0, tn = 0;
+  for (const filter::FilterScore& b : r.metrics->filter_by_range())
+    tp += b.true_positives, fn += b.false_negatives, fp += b.false_positives, tn += b.true_negatives;
+  EXPECT_EQ(tp, r.metrics->filter_score().true_positives);
+  EXPECT_EQ(fn, r.metrics->filter_score().false_negatives);
+  EXPECT_EQ(fp, r.metrics->filter_score().false_positives);
+  EXPECT_EQ(tn, r.metrics->filter_score().true_negatives);
+  EXPECT_GE(r.metrics->filter_by_range()[0].Recall(), 0.95);
   // The map matches the world geometry to a few centimetres.
   const OccupancyGrid est = r.pipeline->slam()->Map();
   eval::AdnnConfig ac;

@@ -1,7 +1,8 @@
 # The paper's 2-people setting ("two people walking in front of the robot, one of whom is the leader
 # to be tracked"): the leader as in corridor_1_person and a colleague who sets off with it, walking
-# 0.55 m to its left and 0.8 m ahead, at its pace but without waiting for the robot. The
-# two are confirmed a few scans apart, the farther one first.
+# 0.55 m to its left and 0.8 m ahead, at its pace but without waiting for the robot, and stops at
+# x = 31.5 m while the leader walks on to the end. The two are confirmed a few scans apart, the
+# farther one first.
 world: ../corridor.yaml
 duration_s: 110
 seed: 1
@@ -38,4 +39,4 @@ people:
       - [14.4, 2.9]
       - [19.6, 2.9]
       - [19.6, 0.55]
-      - [35.4, 0.55]
+      - [31.5, 0.55]

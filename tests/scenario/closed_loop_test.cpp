@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 
 #include "bench/eval/adnn.hpp"
 #include "bench/eval/geometry_map.hpp"
@@ -67,6 +68,17 @@ bool HasEvent(const FollowMetrics& f, const std::string& text) {
   return false;
 }
 
+// Runs a scenario without SLAM for each seed and hands the run and its result to `check`, with
+// "seed N" for messages.
+void ForSeeds(const std::string& scenario, const std::vector<std::uint64_t>& seeds,
+              const std::function<void(const ResolvedRun&, const RunResult&, const std::string&)>& check) {
+  for (const std::uint64_t seed : seeds) {
+    ResolvedRun run = Resolve(scenario, "none");
+    run.seed = seed;
+    check(run, RunScenario(run, {}, Clock), "seed " + std::to_string(seed));
+  }
+}
+
 // True robot positions (world frame) at the scans nearest to the given times.
 std::vector<Eigen::Vector2d> RobotAt(const ResolvedRun& run, const std::vector<double>& times_s, RunResult* out) {
   std::vector<Eigen::Vector2d> at(times_s.size(), Eigen::Vector2d::Constant(NAN));
@@ -103,17 +115,15 @@ TEST(ClosedLoop, ScanDropoutStopsThenResumes) {
 // confirmed first. The selector's settling (select_settle_s) moves the choice to the closer leader
 // within a fraction of a second; the robot then follows the leader for the whole route.
 TEST(ClosedLoop, TwoPeopleSettingOffTogetherTheCloserIsFollowed) {
-  for (const std::uint64_t seed : {1u, 2u, 3u}) {
-    ResolvedRun run = Resolve("corridor_2_people_abreast.yaml", "none");
-    run.seed = seed;
-    const RunResult r = RunScenario(run, {}, Clock);
+  ForSeeds("corridor_2_people_abreast.yaml", {1, 2, 3},
+           [](const ResolvedRun& run, const RunResult& r, const std::string& what) {
     const FollowMetrics& f = r.metrics->follow();
-    EXPECT_TRUE(HasEvent(f, "instead of")) << "seed " << seed;
-    EXPECT_EQ(f.wrong_person_switches, 1) << "seed " << seed;  // the first choice, corrected
-    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << "seed " << seed;
-    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << "seed " << seed;
-    EXPECT_TRUE(r.route_completed) << "seed " << seed << ": " << r.termination;
-  }
+    EXPECT_TRUE(HasEvent(f, "instead of")) << what;
+    EXPECT_EQ(f.wrong_person_switches, 1) << what;  // the first choice, corrected
+    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
+    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
+    EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
+  });
 }
 
 // No person in view: the follower waits where it is, and the run ends with an honest metrics file.
@@ -136,18 +146,16 @@ TEST(ClosedLoop, NoPersonInViewRobotWaitsInPlace) {
 // Issue acceptance: the leader turns a blind corner and is out of sight for about 2 s while a
 // bystander comes round it towards the robot; the robot re-acquires the leader, never the bystander.
 TEST(ClosedLoop, CornerOcclusionReacquiresTheLeaderNotTheBystander) {
-  for (const std::uint64_t seed : {1u, 2u, 3u}) {
-    ResolvedRun run = Resolve("l_corridor_corner_occlusion.yaml", "none");
-    run.seed = seed;
-    const RunResult r = RunScenario(run, {}, Clock);
+  ForSeeds("l_corridor_corner_occlusion.yaml", {1, 2, 3},
+           [](const ResolvedRun&, const RunResult& r, const std::string& what) {
     const FollowMetrics& f = r.metrics->follow();
-    EXPECT_GE(f.longest_leader_occlusion_s, 1.5) << "seed " << seed;
-    EXPECT_GE(f.reacquisitions, 1) << "seed " << seed;
-    EXPECT_TRUE(HasEvent(f, "re-acquired")) << "seed " << seed;
-    EXPECT_EQ(f.wrong_person_switches, 0) << "seed " << seed;
-    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << "seed " << seed;
-    EXPECT_TRUE(r.route_completed) << "seed " << seed << ": " << r.termination;
-  }
+    EXPECT_GE(f.longest_leader_occlusion_s, 1.5) << what;
+    EXPECT_GE(f.reacquisitions, 1) << what;
+    EXPECT_TRUE(HasEvent(f, "re-acquired")) << what;
+    EXPECT_EQ(f.wrong_person_switches, 0) << what;
+    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
+    EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
+  });
 }
 
 // The leader stands still 1 m in front of the robot for 30 s: the robot stops at the following

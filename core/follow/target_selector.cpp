@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -89,36 +90,30 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
   // Settling: people who set off together are confirmed a few scans apart, so for select_settle_s
   // after the choice a person confirmed since then who is better by the selection rule takes the
   // target's place; anyone tracked at the choice never does, nor anyone once the target is gone.
-  const auto target = std::find_if(people.begin(), people.end(), [&](const PersonTrack& p) { return id_ && p.id == *id_; });
+  const auto target =
+      std::find_if(people.begin(), people.end(), [&](const PersonTrack& p) { return id_ && p.id == *id_; });
   if (state_ == TargetState::kTracking && now_s - selected_s_ < c_.select_settle_s && target != people.end()) {
+    std::vector<PersonTrack> newer;
+    std::copy_if(people.begin(), people.end(), std::back_inserter(newer),
+                 [&](const PersonTrack& p) { return first_seen_.at(p.id).stamp_s > selected_s_; });
+    const std::optional<PersonTrack> best = SelectInitial(robot_in_odom, newer);
     const std::optional<double> target_cost = SelectionCost(robot_in_odom, *target);
-    const PersonTrack* better = nullptr;
-    double better_cost = target_cost ? *target_cost : std::numeric_limits<double>::infinity();
-    for (const PersonTrack& p : people) {
-      if (first_seen_.at(p.id).stamp_s <= selected_s_) continue;
-      const std::optional<double> d = SelectionCost(robot_in_odom, p);
-      if (d && *d < better_cost) {
-        better_cost = *d;
-        better = &p;
-      }
-    }
-    if (better != nullptr) {
-      ev << "selected person " << better->id << " as target instead of " << *id_ << " (confirmed "
+    if (best && (!target_cost || *SelectionCost(robot_in_odom, *best) < *target_cost)) {
+      ev << "selected person " << best->id << " as target instead of " << *id_ << " (confirmed "
          << now_s - selected_s_ << " s after the choice, closer)";
       event_ = ev.str();
-      return take(*better);
+      return take(*best);
     }
   }
   // Same id still tracked: keep it, whatever else is near.
-  for (const PersonTrack& p : people)
-    if (id_ && p.id == *id_) {
-      if (state_ == TargetState::kLost) {
-        ++reacquisitions_;
-        ev << "target " << p.id << " seen again after " << now_s - last_seen_s_ << " s";
-        event_ = ev.str();
-      }
-      return take(p);
+  if (target != people.end()) {
+    if (state_ == TargetState::kLost) {
+      ++reacquisitions_;
+      ev << "target " << target->id << " seen again after " << now_s - last_seen_s_ << " s";
+      event_ = ev.str();
     }
+    return take(*target);
+  }
   if (state_ == TargetState::kTracking) {
     state_ = TargetState::kLost;
     // From the most recent earlier position at least heading_min_travel_m away (a turning target's

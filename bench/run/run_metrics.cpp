@@ -65,11 +65,15 @@ void RunMetrics::OnScan(const sim::ScanFrame& frame, const pipeline::ScanResult&
     if (is_person[i] && id >= 1 && static_cast<std::size_t>(id) < person_seen.size()) person_seen[id] = true;
   }
   filter_ += filter::ScoreFilter(frame.scan, result.filtered.removed, is_person);
-  for (std::size_t b = 0; b < kRecallBandsM.size(); ++b) {
-    const double lo = kRecallBandsM[b], hi = b + 1 < kRecallBandsM.size() ? kRecallBandsM[b + 1] : HUGE_VAL;
-    LaserScan banded = frame.scan;
-    for (std::size_t i = 0; i < banded.ranges.size(); ++i)
-      if (!(banded.ranges[i] >= lo && banded.ranges[i] < hi)) banded.ranges[i] = std::numeric_limits<float>::quiet_NaN();  // not counted
+  // Per range band: the scan with the other bands' beams made no-returns (ScoreFilter skips them).
+  LaserScan banded = frame.scan;
+  for (std::size_t b = 0; b < kFilterRangeBandsM.size(); ++b) {
+    const double lo = kFilterRangeBandsM[b];
+    const double hi = b + 1 < kFilterRangeBandsM.size() ? kFilterRangeBandsM[b + 1] : HUGE_VAL;
+    for (std::size_t i = 0; i < banded.ranges.size(); ++i) {
+      const float r = frame.scan.ranges[i];
+      banded.ranges[i] = r >= lo && r < hi ? r : std::numeric_limits<float>::quiet_NaN();
+    }
     filter_by_range_[b] += filter::ScoreFilter(banded, result.filtered.removed, is_person);
   }
   if (const agents::PersonState* leader = Leader(frame.truth)) {
@@ -176,10 +180,10 @@ std::string RunMetrics::FilterJson() const {
     << ", \"true_positives\": " << filter_.true_positives << ", \"false_positives\": " << filter_.false_positives
     << ", \"false_negatives\": " << filter_.false_negatives << ", \"true_negatives\": " << filter_.true_negatives
     << ", \"by_range\": [";
-  for (std::size_t b = 0; b < kRecallBandsM.size(); ++b) {
+  for (std::size_t b = 0; b < kFilterRangeBandsM.size(); ++b) {
     const filter::FilterScore& f = filter_by_range_[b];
-    s << (b ? ", " : "") << "{\"from_m\": " << kRecallBandsM[b] << ", \"to_m\": ";
-    if (b + 1 < kRecallBandsM.size()) s << kRecallBandsM[b + 1];
+    s << (b ? ", " : "") << "{\"from_m\": " << kFilterRangeBandsM[b] << ", \"to_m\": ";
+    if (b + 1 < kFilterRangeBandsM.size()) s << kFilterRangeBandsM[b + 1];
     else s << "null";
     s << ", \"person_points\": " << f.true_positives + f.false_negatives << ", \"precision\": " << f.Precision()
       << ", \"recall\": " << f.Recall() << "}";

@@ -60,9 +60,9 @@ class RunMetrics {
   void Finish(const sim::GroundTruth& truth, bool route_completed, int reacquisitions);
 
   const filter::FilterScore& filter_score() const { return filter_; }
-  // The filter score of the beams whose range falls in each of kRecallBandsM ([lo, next lo); the
+  // The filter score of the beams whose range falls in each of kFilterRangeBandsM ([lo, next lo); the
   // last band is open), so a low recall can be traced to near or far people.
-  static constexpr std::array<double, 4> kRecallBandsM = {0.0, 3.0, 6.0, 10.0};
+  static constexpr std::array<double, 4> kFilterRangeBandsM = {0.0, 3.0, 6.0, 10.0};
   const std::array<filter::FilterScore, 4>& filter_by_range() const { return filter_by_range_; }
   const eval_tracking::ClearMotResult& mot() const { return mot_.Result(); }
   const FollowMetrics& follow() const { return follow_; }

@@ -61,6 +61,8 @@ void BM_FilterUpdate(benchmark::State& state) {
   c.particles = static_cast<int>(state.range(0));
   const auto slam = RunUpdates(state, c);
   state.counters["live_tiles"] = static_cast<double>(slam->LiveTiles());
+  for (const auto& [key, value] : slam->Stats().values)
+    if (key == std::string("resamplings") || key == std::string("processed_scans")) state.counters[key] = value;
 }
 BENCHMARK(BM_FilterUpdate)->Arg(30)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(200);
 

@@ -6,16 +6,40 @@
 
 namespace mwf::slam::grid {
 
+void TileBudget::ThrowBound(std::size_t live) const {
+  std::ostringstream e;
+  e << "occupancy grid memory bound exceeded: " << live << " live tiles of " << kTileSize << "x" << kTileSize
+    << " cells (" << live * kTileBytes / 1048576.0 << " MB) and one more would pass the bound of "
+    << max_bytes_ / 1048576.0 << " MB (max_memory_mb); raise it, use a coarser resolution or fewer particles";
+  throw MapMemoryError(e.str());
+}
+
 void TileBudget::Acquire() {
-  if (max_bytes_ > 0 && (live_tiles_ + 1) * kTileBytes > max_bytes_) {
-    std::ostringstream e;
-    e << "occupancy grid memory bound exceeded: " << live_tiles_ << " live tiles of " << kTileSize << "x" << kTileSize
-      << " cells (" << live_tiles_ * kTileBytes / 1048576.0 << " MB) and one more would pass the bound of "
-      << max_bytes_ / 1048576.0 << " MB (max_memory_mb); raise it, use a coarser resolution or fewer particles";
-    throw MapMemoryError(e.str());
+  if (in_phase_) {
+    const std::size_t counted = phase_base_ + phase_acquired_.fetch_add(1, std::memory_order_relaxed);
+    if (max_bytes_ > 0 && (counted + 1) * kTileBytes > max_bytes_) {
+      phase_acquired_.fetch_sub(1, std::memory_order_relaxed);
+      ThrowBound(counted);
+    }
+    live_tiles_.fetch_add(1, std::memory_order_relaxed);
+    return;
   }
-  ++live_tiles_;
-  peak_tiles_ = std::max(peak_tiles_, live_tiles_);
+  const std::size_t live = live_tiles();
+  if (max_bytes_ > 0 && (live + 1) * kTileBytes > max_bytes_) ThrowBound(live);
+  live_tiles_.fetch_add(1, std::memory_order_relaxed);
+  peak_tiles_ = std::max(peak_tiles_, live + 1);
+}
+
+void TileBudget::BeginPhase() {
+  in_phase_ = true;
+  phase_base_ = live_tiles();
+  phase_acquired_.store(0, std::memory_order_relaxed);
+}
+
+void TileBudget::EndPhase() {
+  if (!in_phase_) return;
+  in_phase_ = false;
+  peak_tiles_ = std::max(peak_tiles_, phase_base_ + phase_acquired_.load(std::memory_order_relaxed));
 }
 
 void CheckGridConfig(const GridConfig& c) {
@@ -55,13 +79,32 @@ std::shared_ptr<Tile> LogOddsGrid::NewTile(const Tile* copy_from) {
   }
 }
 
-Tile& LogOddsGrid::Writable(std::shared_ptr<Tile>& slot) {
+Tile& LogOddsGrid::Writable(int tx, int ty) {
+  const std::size_t i = SlotIndex(tx, ty);
+  std::shared_ptr<Tile>& slot = tiles_[i];
   if (!slot) {
     slot = NewTile(nullptr);
+  } else if (concurrent_) {
+    if (clone_first_[i] != 0) {
+      slot = NewTile(slot.get());  // shared at the phase start: the other grids keep the old tile
+      clone_first_[i] = 0;
+    }
   } else if (slot.use_count() > 1) {
     slot = NewTile(slot.get());  // copy-on-write: the other grids keep the old tile
   }
   return *slot;
+}
+
+void LogOddsGrid::BeginConcurrentWrites() {
+  clone_first_.assign(tiles_.size(), 0);
+  for (std::size_t i = 0; i < tiles_.size(); ++i) clone_first_[i] = tiles_[i] && tiles_[i].use_count() > 1;
+  concurrent_ = true;
+}
+
+void LogOddsGrid::EndConcurrentWrites() {
+  concurrent_ = false;
+  clone_first_.clear();
+  clone_first_.shrink_to_fit();
 }
 
 void LogOddsGrid::Reserve(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi) {
@@ -93,24 +136,25 @@ void LogOddsGrid::Reserve(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi) 
   }
   const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
   std::vector<std::shared_ptr<Tile>> grown(static_cast<std::size_t>(nw) * nh);
+  std::vector<std::uint8_t> grown_flags(concurrent_ ? grown.size() : 0, 0);
   for (int ty = 0; ty < tiles_h_; ++ty)
-    for (int tx = 0; tx < tiles_w_; ++tx)
-      grown[static_cast<std::size_t>(ty + tile_y0_ - ny0) * nw + (tx + tile_x0_ - nx0)] =
-          std::move(tiles_[static_cast<std::size_t>(ty) * tiles_w_ + tx]);
+    for (int tx = 0; tx < tiles_w_; ++tx) {
+      const std::size_t from = static_cast<std::size_t>(ty) * tiles_w_ + tx;
+      const std::size_t to = static_cast<std::size_t>(ty + tile_y0_ - ny0) * nw + (tx + tile_x0_ - nx0);
+      grown[to] = std::move(tiles_[from]);
+      if (concurrent_) grown_flags[to] = clone_first_[from];
+    }
   tiles_ = std::move(grown);
+  if (concurrent_) clone_first_ = std::move(grown_flags);
   tile_x0_ = nx0;
   tile_y0_ = ny0;
   tiles_w_ = nw;
   tiles_h_ = nh;
 }
 
-std::shared_ptr<Tile>& LogOddsGrid::SlotFor(int tx, int ty) {
-  return tiles_[static_cast<std::size_t>(ty - tile_y0_) * tiles_w_ + (tx - tile_x0_)];
-}
-
 void LogOddsGrid::Add(int ix, int iy, float delta) {
   Reserve({ix, iy}, {ix, iy});
-  Tile& t = Writable(SlotFor(ix >> kTileBits, iy >> kTileBits));
+  Tile& t = Writable(ix >> kTileBits, iy >> kTileBits);
   float& v = t.logodds[static_cast<std::size_t>(TileIndex(ix, iy))];
   v = std::clamp(v + delta, -config_.clamp_logodds, config_.clamp_logodds);
   SetOccupiedBit(t, ix, iy, v > config_.occupied_logodds);
@@ -149,7 +193,7 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
   int err = dx + dy;
   while (x != to.x() || y != to.y()) {
     const int tx = x >> kTileBits, ty = y >> kTileBits;
-    Tile& t = Writable(SlotFor(tx, ty));
+    Tile& t = Writable(tx, ty);
     do {
       const std::size_t i = static_cast<std::size_t>(TileIndex(x, y));
       const float before = t.logodds[i];
@@ -168,7 +212,7 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
       }
     } while ((x != to.x() || y != to.y()) && (x >> kTileBits) == tx && (y >> kTileBits) == ty);
   }
-  Tile& last = Writable(SlotFor(to.x() >> kTileBits, to.y() >> kTileBits));
+  Tile& last = Writable(to.x() >> kTileBits, to.y() >> kTileBits);
   const std::size_t i = static_cast<std::size_t>(TileIndex(to.x(), to.y()));
   last.logodds[i] = std::clamp(last.logodds[i] + (end_is_hit ? hit : miss), -clamp, clamp);
   SetOccupiedBit(last, to.x(), to.y(), last.logodds[i] > occ);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -54,23 +55,36 @@ inline void SetOccupiedBit(Tile& t, int ix, int iy, bool occupied) {
 }
 
 // Counts the live tiles of every grid sharing it (unique storage, shared tiles counted once).
+// Thread-safe. Between BeginPhase and EndPhase (see LogOddsGrid::BeginConcurrentWrites) the bound
+// is checked against the live tiles at the phase start plus every tile acquired since, and the peak
+// is that sum at EndPhase: tiles freed during the phase do not count, so whether the bound is hit and
+// the peak reported do not depend on how threads interleave.
 class TileBudget {
  public:
   // max_bytes: bound on live tile storage; 0 means no bound.
   explicit TileBudget(std::size_t max_bytes = 0) : max_bytes_(max_bytes) {}
+  TileBudget(const TileBudget&) = delete;
+  TileBudget& operator=(const TileBudget&) = delete;
   // Records one more live tile; throws MapMemoryError (naming the bound) when it would not fit.
   void Acquire();
-  void Release() { --live_tiles_; }
-  std::size_t live_tiles() const { return live_tiles_; }
+  void Release() { live_tiles_.fetch_sub(1, std::memory_order_relaxed); }
+  // Not thread-safe against Acquire: called between phases, by one thread.
+  void BeginPhase();
+  void EndPhase();
+  std::size_t live_tiles() const { return live_tiles_.load(std::memory_order_relaxed); }
   std::size_t peak_tiles() const { return peak_tiles_; }
-  std::size_t live_bytes() const { return live_tiles_ * kTileBytes; }
+  std::size_t live_bytes() const { return live_tiles() * kTileBytes; }
   std::size_t max_bytes() const { return max_bytes_; }
   static constexpr std::size_t kTileBytes = sizeof(Tile);  // bytes of one tile
 
  private:
+  [[noreturn]] void ThrowBound(std::size_t live) const;
   std::size_t max_bytes_;
-  std::size_t live_tiles_ = 0;
+  std::atomic<std::size_t> live_tiles_{0};
   std::size_t peak_tiles_ = 0;
+  bool in_phase_ = false;
+  std::size_t phase_base_ = 0;                  // live tiles at BeginPhase
+  std::atomic<std::size_t> phase_acquired_{0};  // tiles acquired since BeginPhase
 };
 
 
@@ -151,19 +165,33 @@ class LogOddsGrid {
   // Makes the stored area cover the box [lo, hi] of cells (throws MapMemoryError past max_extent_m).
   void Reserve(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi);
 
+  // Concurrent writes to grids that share tiles, one thread per grid: call BeginConcurrentWrites on
+  // every grid of the budget (and the budget's BeginPhase) from one thread, write each grid from its
+  // own thread, then EndConcurrentWrites likewise. In between, a grid writes in place only the tiles
+  // it held alone at the start and clones every other tile it writes (so reference counts that other
+  // threads change are never read to decide), and the grid must not be copied. Outside a phase a
+  // write clones a tile only while another grid still holds it. The cells written are the same
+  // either way.
+  void BeginConcurrentWrites();
+  void EndConcurrentWrites();
+
   // Number of allocated tiles this grid refers to.
   std::size_t TileCount() const;
   // Number of tiles this grid shares (same storage) with `other` at the same place.
   std::size_t SharedTileCount(const LogOddsGrid& other) const;
   const TileBudget& budget() const { return *budget_; }
+  TileBudget& budget() { return *budget_; }  // shared by every copy of this grid
   // Bounding box of allocated tiles in cells (lo inclusive, hi exclusive); empty grid gives lo == hi.
   void Bounds(Eigen::Vector2i& lo, Eigen::Vector2i& hi) const;
   // Dense probability grid over the allocated tiles (unknown cells -1, else 1 - 1/(1+e^l)).
   OccupancyGrid ToOccupancyGrid() const;
 
  private:
-  std::shared_ptr<Tile>& SlotFor(int tx, int ty);  // grows; tile coords absolute
-  Tile& Writable(std::shared_ptr<Tile>& slot);       // allocates or clones when shared
+  std::size_t SlotIndex(int tx, int ty) const {
+    return static_cast<std::size_t>(ty - tile_y0_) * tiles_w_ + (tx - tile_x0_);
+  }
+  Tile& Writable(int tx, int ty);  // allocates or clones when shared (slot must exist)
+
   std::shared_ptr<Tile> NewTile(const Tile* copy_from);
   void Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit, const Eigen::Vector2d* end_point);
 
@@ -173,6 +201,10 @@ class LogOddsGrid {
   int tile_x0_ = 0, tile_y0_ = 0;  // absolute tile coords of slot (0, 0)
   int tiles_w_ = 0, tiles_h_ = 0;
   std::vector<std::shared_ptr<Tile>> tiles_;  // tiles_h_ rows of tiles_w_
+  // During concurrent writes: per slot of tiles_, 1 when the tile was shared at the phase start and
+  // has not been cloned yet; empty outside a phase.
+  std::vector<std::uint8_t> clone_first_;
+  bool concurrent_ = false;
 };
 
 }  // namespace mwf::slam::grid

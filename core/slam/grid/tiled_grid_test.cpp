@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <thread>
+#include <vector>
+
 namespace mwf::slam::grid {
 namespace {
 
@@ -112,6 +116,71 @@ TEST(LogOddsGrid, RayAcrossSharedTilesClonesOnlyTouchedTiles) {
   EXPECT_EQ(b.SharedTileCount(a), a.TileCount() - 2);
   EXPECT_EQ(a.LogOdds(50, 5), 0.0f);
   EXPECT_LT(b.LogOdds(50, 5), 0.0f);
+}
+
+// Rays that a set of grids sharing tiles writes, each grid from its own thread in a concurrent-write
+// phase: every grid ends with the cells of writing it alone, the other grids never see its writes,
+// and the budget's live and peak tiles do not depend on the interleaving.
+TEST(LogOddsGrid, ConcurrentWritesToSharedTilesMatchSerialWrites) {
+  LogOddsGrid base(Config(0.05));
+  for (int i = 0; i < 400; i += 7) base.InsertRay({0, 0}, {i, 400 - i}, true);  // many shared tiles
+  auto write = [](LogOddsGrid& g, int k) {
+    for (int i = 0; i < 500; i += 3) g.InsertRay({k, -k}, {i - 250, 300 + k * 20}, (i + k) % 2 == 0);
+  };
+  // Reference: each copy written alone, one after another, outside a phase.
+  std::vector<LogOddsGrid> serial(4, base);
+  for (int k = 0; k < 4; ++k) write(serial[static_cast<std::size_t>(k)], k);
+  for (int round = 0; round < 3; ++round) {
+    LogOddsGrid start(Config(0.05));
+    for (int i = 0; i < 400; i += 7) start.InsertRay({0, 0}, {i, 400 - i}, true);
+    std::vector<LogOddsGrid> grids(4, start);
+    grids.push_back(start);  // a fifth copy that is not written
+    const std::size_t live_before = start.budget().live_tiles();
+    start.budget().BeginPhase();
+    for (LogOddsGrid& g : grids) g.BeginConcurrentWrites();
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; ++k) threads.emplace_back(write, std::ref(grids[static_cast<std::size_t>(k)]), k);
+    for (std::thread& t : threads) t.join();
+    for (LogOddsGrid& g : grids) g.EndConcurrentWrites();
+    start.budget().EndPhase();
+    for (int k = 0; k < 4; ++k) {
+      const OccupancyGrid a = grids[static_cast<std::size_t>(k)].ToOccupancyGrid();
+      const OccupancyGrid b = serial[static_cast<std::size_t>(k)].ToOccupancyGrid();
+      ASSERT_EQ(a.width, b.width);
+      ASSERT_EQ(a.height, b.height);
+      EXPECT_TRUE(a.cells == b.cells) << "grid " << k << ", round " << round;
+    }
+    EXPECT_TRUE(grids[4].ToOccupancyGrid().cells == start.ToOccupancyGrid().cells);
+    EXPECT_EQ(grids[4].SharedTileCount(start), start.TileCount());
+    // Every written shared tile was cloned by each writer; the originals stay with the unwritten copies.
+    std::size_t cloned = 0;
+    for (int k = 0; k < 4; ++k) cloned += grids[static_cast<std::size_t>(k)].TileCount() -
+                                         grids[static_cast<std::size_t>(k)].SharedTileCount(start);
+    EXPECT_EQ(start.budget().live_tiles(), live_before + cloned);
+    EXPECT_EQ(start.budget().peak_tiles(), live_before + cloned);
+  }
+}
+
+// Inside a phase the bound counts every tile acquired since its start, so it holds however the
+// threads interleave, and the error names the key.
+TEST(LogOddsGrid, MemoryBoundHoldsInAConcurrentPhase) {
+  GridConfig c = Config();
+  c.max_memory_mb = 4.5 * TileBudget::kTileBytes / 1048576.0;  // room for 4 tiles
+  LogOddsGrid a(c);
+  a.Add(0, 0, 1.0f);
+  a.Add(64, 0, 1.0f);
+  LogOddsGrid b = a;  // 2 live tiles, both shared
+  a.budget().BeginPhase();
+  a.BeginConcurrentWrites();
+  b.BeginConcurrentWrites();
+  a.Add(0, 0, 1.0f);
+  a.Add(64, 0, 1.0f);  // a clones both: 4 tiles
+  EXPECT_THROW(b.Add(0, 0, 1.0f), MapMemoryError);
+  a.EndConcurrentWrites();
+  b.EndConcurrentWrites();
+  a.budget().EndPhase();
+  EXPECT_EQ(a.budget().peak_tiles(), 4u);
+  EXPECT_FLOAT_EQ(b.LogOdds(0, 0), 1.0f);
 }
 
 TEST(LogOddsGrid, MemoryBoundGivesClearError) {

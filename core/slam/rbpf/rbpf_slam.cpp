@@ -243,12 +243,23 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     }
     particles_ = std::move(next);
   }
-  // Map insertion stays on this thread: particles share tiles copy-on-write, and a tile's sole
-  // owner writes it in place, which must not overlap another grid still cloning it.
-  for (Particle& p : particles_) {
+  // Map insertion, one particle per thread: in a concurrent-write phase each grid clones every tile
+  // it shared at the start, so no grid writes a tile another may be cloning. The phase is used for
+  // any thread count, so maps and tile statistics do not depend on it.
+  budget_grid_.budget().BeginPhase();
+  for (Particle& p : particles_) p.map.BeginConcurrentWrites();
+  struct PhaseEnd {
+    RbpfSlam& slam;
+    ~PhaseEnd() {
+      for (Particle& p : slam.particles_) p.map.EndConcurrentWrites();
+      slam.budget_grid_.budget().EndPhase();
+    }
+  } phase_end{*this};
+  ForEachParticle(n, [&](std::size_t i) {
+    Particle& p = particles_[i];
     p.pose_at_update = p.pose;
     Insert(p, beams);
-  }
+  });
 }
 
 void RbpfSlam::AppendPaths(double stamp_s) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <tuple>
 
 #include "core/slam/rbpf/sim_room_testing.hpp"
 
@@ -165,7 +166,8 @@ TEST(RbpfSlam, IsDeterministicForASeed) {
   EXPECT_TRUE(differs);
 }
 
-// Matching the particles on 2 or 3 threads gives bit for bit the trajectory and map of 1 thread.
+// Matching and inserting the particles on 2 or 3 threads gives bit for bit the trajectory, map and
+// tile statistics (live and peak tiles) of 1 thread.
 TEST(RbpfSlam, ThreadCountDoesNotChangeTheResult) {
   SimRun run = MakeRun(181);
   run.scans.resize(120);
@@ -174,20 +176,23 @@ TEST(RbpfSlam, ThreadCountDoesNotChangeTheResult) {
     c.threads = threads;
     RbpfSlam slam(c);
     for (std::size_t i = 0; i < run.scans.size(); ++i) slam.AddScan(run.scans[i], Odometry{0, run.odom[i], {}});
-    return std::make_pair(Poses(slam.Trajectory()), slam.Map());
+    return std::make_tuple(Poses(slam.Trajectory()), slam.Map(), slam.Stats().values);
   };
   const auto one = go(1);
+  EXPECT_GT(std::get<2>(one).size(), 0u);
   for (int threads : {2, 3}) {
     const auto many = go(threads);
-    ASSERT_EQ(many.first.size(), one.first.size());
-    for (std::size_t i = 0; i < one.first.size(); ++i) {
-      ASSERT_EQ(many.first[i].x, one.first[i].x) << threads << " threads, pose " << i;
-      ASSERT_EQ(many.first[i].y, one.first[i].y) << threads << " threads, pose " << i;
-      ASSERT_EQ(many.first[i].theta, one.first[i].theta) << threads << " threads, pose " << i;
+    const auto& [poses, map, stats] = many;
+    ASSERT_EQ(poses.size(), std::get<0>(one).size());
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      ASSERT_EQ(poses[i].x, std::get<0>(one)[i].x) << threads << " threads, pose " << i;
+      ASSERT_EQ(poses[i].y, std::get<0>(one)[i].y) << threads << " threads, pose " << i;
+      ASSERT_EQ(poses[i].theta, std::get<0>(one)[i].theta) << threads << " threads, pose " << i;
     }
-    ASSERT_EQ(many.second.width, one.second.width);
-    ASSERT_EQ(many.second.height, one.second.height);
-    EXPECT_TRUE(many.second.cells == one.second.cells) << threads << " threads";
+    ASSERT_EQ(map.width, std::get<1>(one).width);
+    ASSERT_EQ(map.height, std::get<1>(one).height);
+    EXPECT_TRUE(map.cells == std::get<1>(one).cells) << threads << " threads";
+    EXPECT_EQ(stats, std::get<2>(one)) << threads << " threads";
   }
 }
 

@@ -99,6 +99,14 @@ void BM_FilterUpdateSpacing(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterUpdateSpacing)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(200);
 
+// 30 particles with the climb's first levels (argument) scoring end points 0.1 m apart.
+void BM_FilterUpdateCoarseLevels(benchmark::State& state) {
+  rbpf::RbpfConfig c = EveryScanUpdates();
+  c.matcher.coarse_levels = static_cast<int>(state.range(0));
+  RunUpdates(state, c);
+}
+BENCHMARK(BM_FilterUpdateCoarseLevels)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(200);
+
 // One score evaluation of a 1081-beam scan against a room map at 0.02 m (the hill climber's unit of
 // work, about 70 per particle and update): kernel_size and free_check as arguments.
 void BM_MatcherScore(benchmark::State& state) {
@@ -120,6 +128,26 @@ void BM_MatcherScore(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(b.points.size()));
 }
 BENCHMARK(BM_MatcherScore)->Args({1, 1})->Args({1, 0})->Args({2, 1});
+
+// Map insertion of one 1081-beam scan at 0.02 m (Bresenham rays and end points), into one grid
+// (argument 1, cache-warm) or round-robin into 30 separate grids (argument 30, as 30 particles).
+void BM_InsertScan(benchmark::State& state) {
+  const auto room = rbpf::testing::AsymmetricRoom();
+  const Pose2 p{4.0, 3.8, 0.4};
+  const LaserScan scan = rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0);
+  grid::GridConfig g;
+  std::vector<grid::LogOddsGrid> maps;
+  for (int i = 0; i < state.range(0); ++i) maps.emplace_back(g);
+  std::size_t i = 0, cells = 0;
+  for (auto _ : state) {
+    rbpf::testing::InsertScan(maps[i], scan, p);
+    i = (i + 1) % maps.size();
+  }
+  for (std::size_t k = 0; k < scan.size(); ++k)
+    if (scan.IsValid(k)) cells += static_cast<std::size_t>(std::ceil(scan.ranges[k] / g.resolution_m));
+  state.counters["cells_per_scan"] = static_cast<double>(cells);
+}
+BENCHMARK(BM_InsertScan)->Arg(1)->Arg(30)->Unit(benchmark::kMicrosecond);
 
 void BM_IntelWholeLog(benchmark::State& state) {
   const std::string path = MWF_SHARED_DIR "/data/carmen/intel-corrected.log.gz";

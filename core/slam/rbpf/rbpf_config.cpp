@@ -30,6 +30,8 @@ void CheckRbpfConfig(const RbpfConfig& c) {
   Need(m.iterations >= 0 && m.iterations <= 30, "matcher.iterations must be in [0, 30]");
   Need(Finite(m.lsigma) && m.lsigma > 0, "matcher.lsigma must be > 0");
   Need(Finite(m.null_likelihood) && m.null_likelihood <= 0, "matcher.null_likelihood must be <= 0");
+  Need(m.coarse_levels >= 0 && m.coarse_levels <= 31, "matcher.coarse_levels must be in [0, 31]");
+  Need(Finite(m.coarse_point_spacing_m) && m.coarse_point_spacing_m >= 0, "matcher.coarse_point_spacing_m must be >= 0");
   const MotionNoise& n = c.motion;
   Need(Finite(n.srr) && Finite(n.srt) && Finite(n.str) && Finite(n.stt) && n.srr >= 0 && n.srt >= 0 &&
            n.str >= 0 && n.stt >= 0,
@@ -103,6 +105,9 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
     if (m.Optional("null_likelihood", c.matcher.null_likelihood))
       m.Expect(c.matcher.null_likelihood <= 0, "null_likelihood", "a number <= 0");
     m.Optional("free_check", c.matcher.free_check);
+    if (m.Optional("coarse_levels", c.matcher.coarse_levels))
+      m.Expect(c.matcher.coarse_levels >= 0 && c.matcher.coarse_levels <= 31, "coarse_levels", "a whole number in [0, 31]");
+    non_negative(m, "coarse_point_spacing_m", c.matcher.coarse_point_spacing_m);
     m.Finish();
   }
   {

@@ -41,7 +41,7 @@ TEST(RbpfConfig, DefaultsAreGMappings) {
 
 TEST(RbpfConfig, ReadsNestedKeys) {
   const RbpfConfig c = Load(
-      "particles: 12\ngrid: {resolution_m: 0.05, max_memory_mb: 64}\nmatcher: {sigma: 0.1, iterations: 3}\n"
+      "particles: 12\ngrid: {resolution_m: 0.05, max_memory_mb: 64}\nmatcher: {sigma: 0.1, iterations: 3, coarse_levels: 2, coarse_point_spacing_m: 0.2}\n"
       "motion: {srr: 0.05}\nlaser_pose_on_base: [0.2, 0.0, 0.1]\nlinear_update_m: 0.5\nseed: 9\n"
       "match_point_spacing_m: 0.04\nthreads: 4\nproposal: gmapping\nproposal_step_m: 0.01\n"
       "temporal_update_s: 0.5\n");
@@ -55,6 +55,8 @@ TEST(RbpfConfig, ReadsNestedKeys) {
   EXPECT_DOUBLE_EQ(c.grid.max_memory_mb, 64);
   EXPECT_DOUBLE_EQ(c.matcher.sigma, 0.1);
   EXPECT_EQ(c.matcher.iterations, 3);
+  EXPECT_EQ(c.matcher.coarse_levels, 2);
+  EXPECT_DOUBLE_EQ(c.matcher.coarse_point_spacing_m, 0.2);
   EXPECT_DOUBLE_EQ(c.motion.srr, 0.05);
   EXPECT_DOUBLE_EQ(c.motion.stt, 0.2);
   EXPECT_DOUBLE_EQ(c.laser_pose_on_base.x, 0.2);
@@ -83,6 +85,8 @@ TEST(RbpfConfig, ErrorsNameFileLineAndKey) {
   EXPECT_THROW(Load("grid: {resolution_m: abc}\n"), config::ConfigError);
   EXPECT_THROW(Load("match_point_spacing_m: -0.01\n"), config::ConfigError);
   EXPECT_THROW(Load("threads: 0\n"), config::ConfigError);
+  EXPECT_THROW(Load("matcher: {coarse_levels: -1}\n"), config::ConfigError);
+  EXPECT_THROW(Load("matcher: {coarse_point_spacing_m: -0.1}\n"), config::ConfigError);
   const std::string proposal = ErrorOf("proposal: gauss\n");
   EXPECT_NE(proposal.find("one of gaussian, gmapping"), std::string::npos) << proposal;
   EXPECT_THROW(Load("proposal_step_rad: -1\n"), config::ConfigError);

@@ -57,6 +57,7 @@ RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) const {
     b.ends.push_back(dir * std::min(r, usable));
     b.hit.push_back(r <= usable);
   }
+  if (config_.matcher.coarse_levels > 0) b.coarse = ThinBeams(b.match, config_.matcher.coarse_point_spacing_m);
   return b;
 }
 
@@ -206,7 +207,8 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     // extra noise is there to spread the search (then from the motion sample); GMapping: always
     // from the motion sample.
     const bool from_prediction = gaussian && extra_xy == 0.0 && extra_theta == 0.0;
-    const MatchResult m = matcher_.Optimize(p.map, (from_prediction ? p.pose : sampled[i]) * mount, beams.match);
+    const MatchResult m = matcher_.Optimize(p.map, (from_prediction ? p.pose : sampled[i]) * mount, beams.match,
+                                            beams.coarse.points.empty() ? nullptr : &beams.coarse);
     o.rejected = !(m.score > config_.minimum_score);
     if (gaussian && !o.rejected) {
       const MotionPrior prior{p.pose_at_update, motion_since_update_, config_.motion, extra_xy, extra_theta};

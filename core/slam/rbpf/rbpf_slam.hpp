@@ -86,6 +86,7 @@ class RbpfSlam : public Slam {
   // Beams of one scan in the laser frame, split for matching and for map insertion.
   struct Beams {
     MatchBeams match;
+    MatchBeams coarse;  // match thinned for the climb's coarse levels (empty when it has none)
     std::vector<Eigen::Vector2d> ends;  // insertion end points (clipped to max_urange_m)
     std::vector<bool> hit;              // whether the end point is an obstacle
   };

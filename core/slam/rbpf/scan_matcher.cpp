@@ -15,8 +15,22 @@ constexpr int kMaxLoops = 500;  // guard; a climb normally ends after 10-30 loop
 
 ScanMatcher::ScanMatcher(const MatcherConfig& config) : config_(config) {
   if (!(config_.sigma > 0) || !(config_.lsigma > 0) || config_.kernel_size < 0 || config_.kernel_size > 10 ||
-      !(config_.lstep > 0) || !(config_.astep > 0) || config_.iterations < 0 || config_.iterations > 30)
-    throw std::invalid_argument("scan matcher config: sigma, lsigma, lstep, astep must be > 0, kernel_size in [0, 10], iterations in [0, 30]");
+      !(config_.lstep > 0) || !(config_.astep > 0) || config_.iterations < 0 || config_.iterations > 30 ||
+      config_.coarse_levels < 0 || config_.coarse_levels > 31 || !(config_.coarse_point_spacing_m >= 0))
+    throw std::invalid_argument(
+        "scan matcher config: sigma, lsigma, lstep, astep must be > 0, kernel_size in [0, 10], iterations in [0, 30], "
+        "coarse_levels in [0, 31], coarse_point_spacing_m >= 0");
+}
+
+MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
+  MatchBeams out;
+  const double spacing2 = spacing_m * spacing_m;
+  for (std::size_t i = 0; i < beams.points.size(); ++i) {
+    if (!out.points.empty() && (beams.points[i] - out.points.back()).squaredNorm() < spacing2) continue;
+    out.points.push_back(beams.points[i]);
+    out.dirs.push_back(beams.dirs[i]);
+  }
+  return out;
 }
 
 [[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map,
@@ -110,45 +124,49 @@ ScanLikelihood ScanMatcher::LikelihoodAndScore(const grid::LogOddsGrid& map, con
   return out;
 }
 
-MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& initial, const MatchBeams& beams) const {
+MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& initial, const MatchBeams& beams,
+                                  const MatchBeams* coarse) const {
   MatchResult r;
   Pose2 current = initial;
-  double current_score = Score(map, current, beams);
-  r.evaluations = 1;
+  double current_score = 0.0;
+  const MatchBeams* scored = nullptr;  // the beam set current_score is over
   double ldelta = config_.lstep, adelta = config_.astep;
-  int refinement = 0, loops = 0;
-  double best_score = -1.0;
-  // GMapping's loop: try the six unit moves, keep the best; when none improves, halve the steps.
-  // After a move at an unchanged step, the opposite move leads back to the pose just left, whose
-  // score is below the current one, so it is not scored again (moves come in ± pairs: i ^ 1).
-  int last_move = -1;
-  do {
-    if (best_score >= current_score) {
-      ++refinement;
-      ldelta *= 0.5;
-      adelta *= 0.5;
-      last_move = -1;
+  int loops = 0;
+  // GMapping's loop: at each step size try the six unit moves and keep the best until none
+  // improves, then halve the steps. After a move at an unchanged step, the opposite move leads back
+  // to the pose just left, whose score is below the current one, so it is not scored again (moves
+  // come in ± pairs: i ^ 1).
+  for (int level = 0; level <= config_.iterations && loops < kMaxLoops; ++level, ldelta *= 0.5, adelta *= 0.5) {
+    const MatchBeams& b = coarse != nullptr && level < config_.coarse_levels ? *coarse : beams;
+    if (scored != &b) {
+      current_score = Score(map, current, b);
+      ++r.evaluations;
+      scored = &b;
     }
-    best_score = current_score;
-    Pose2 best_local = current;
-    int best_move = -1;
     const std::array<Pose2, 6> moves = {Pose2{ldelta, 0, 0}, Pose2{-ldelta, 0, 0}, Pose2{0, ldelta, 0},
                                         Pose2{0, -ldelta, 0}, Pose2{0, 0, adelta}, Pose2{0, 0, -adelta}};
-    for (int i = 0; i < 6; ++i) {
-      if (last_move >= 0 && i == (last_move ^ 1)) continue;
-      const Pose2& m = moves[static_cast<std::size_t>(i)];
-      const Pose2 candidate{current.x + m.x, current.y + m.y, WrapAngle(current.theta + m.theta)};
-      const double sc = Score(map, candidate, beams);
-      ++r.evaluations;
-      if (sc > current_score) {
-        current_score = sc;
-        best_local = candidate;
-        best_move = i;
+    int last_move = -1;
+    while (loops++ < kMaxLoops) {
+      Pose2 best_local = current;
+      int best_move = -1;
+      for (int i = 0; i < 6; ++i) {
+        if (last_move >= 0 && i == (last_move ^ 1)) continue;
+        const Pose2& m = moves[static_cast<std::size_t>(i)];
+        const Pose2 candidate{current.x + m.x, current.y + m.y, WrapAngle(current.theta + m.theta)};
+        const double sc = Score(map, candidate, b);
+        ++r.evaluations;
+        if (sc > current_score) {
+          current_score = sc;
+          best_local = candidate;
+          best_move = i;
+        }
       }
+      if (best_move < 0) break;
+      current = best_local;
+      last_move = best_move;
     }
-    current = best_local;
-    last_move = best_move;
-  } while ((current_score > best_score || refinement < config_.iterations) && ++loops < kMaxLoops);
+  }
+  if (scored != &beams) current_score = Score(map, current, beams);  // every level was coarse
   r.laser_pose = current;
   r.score = current_score;
   return r;

@@ -24,6 +24,10 @@ struct MatcherConfig {
   // Require the cell one step back along the beam to be unoccupied (GMapping's intent; its code
   // computes that offset in absolute map coordinates, which in effect disables the check).
   bool free_check = true;
+  // Coarse-to-fine: the first coarse_levels step sizes of the climb score only the end points at
+  // least coarse_point_spacing_m apart (ThinBeams), the finer ones every beam; 0 = GMapping's climb.
+  int coarse_levels = 0;
+  double coarse_point_spacing_m = 0.1;
 };
 
 // End points and unit directions of the beams used for matching, in the laser frame.
@@ -31,6 +35,9 @@ struct MatchBeams {
   std::vector<Eigen::Vector2d> points;
   std::vector<Eigen::Vector2d> dirs;
 };
+
+// The beams whose end points lie at least spacing_m from the previous one kept (scan order).
+MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m);
 
 struct ScanLikelihood {
   double score = 0.0;           // sum of exp(-d²/sigma) over matched beams
@@ -54,8 +61,10 @@ class ScanMatcher {
   ScanLikelihood LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                     const MatchBeams& beams) const;
   // Hill climbing from `initial` over x, y, theta (steps halved `iterations` times); returns the
-  // best pose found and its score.
-  MatchResult Optimize(const grid::LogOddsGrid& map, const Pose2& initial, const MatchBeams& beams) const;
+  // best pose found and its score (over `beams`). When `coarse` is given, the first
+  // config().coarse_levels step sizes score it instead of `beams` (see MatcherConfig).
+  MatchResult Optimize(const grid::LogOddsGrid& map, const Pose2& initial, const MatchBeams& beams,
+                       const MatchBeams* coarse = nullptr) const;
 
  private:
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.

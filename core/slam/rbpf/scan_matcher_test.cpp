@@ -76,6 +76,34 @@ TEST_P(RoomMatch, RecoversKnownOffset) {
   EXPECT_GT(r.evaluations, 6 * 5);
 }
 
+// Coarse-to-fine: the first 3 step sizes score end points 0.1 m apart, the rest every beam; the
+// same offset is recovered, and the score returned is over every beam.
+TEST_P(RoomMatch, CoarseLevelsRecoverTheOffset) {
+  const double res = GetParam();
+  const auto room = testing::AsymmetricRoom();
+  grid::LogOddsGrid map(Grid(res));
+  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}})
+    InsertScan(map, testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0), p);
+  const Pose2 truth{4.0, 3.8, 0.4};
+  const MatchBeams beams = BeamsOf(testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0));
+  MatcherConfig mc;
+  mc.coarse_levels = 3;
+  const MatchBeams coarse = ThinBeams(beams, mc.coarse_point_spacing_m);
+  ASSERT_LT(coarse.points.size(), beams.points.size() / 2);
+  for (std::size_t i = 1; i < coarse.points.size(); ++i)
+    EXPECT_GE((coarse.points[i] - coarse.points[i - 1]).norm(), mc.coarse_point_spacing_m);
+  ScanMatcher m(mc);
+  const Pose2 start{truth.x + 0.1, truth.y - 0.05, truth.theta + 0.05};
+  const MatchResult r = m.Optimize(map, start, beams, &coarse);
+  EXPECT_NEAR(r.laser_pose.x, truth.x, res);
+  EXPECT_NEAR(r.laser_pose.y, truth.y, res);
+  EXPECT_NEAR(r.laser_pose.theta, truth.theta, 0.01);
+  EXPECT_DOUBLE_EQ(r.score, m.Score(map, r.laser_pose, beams));
+  // Without the coarse set the same config climbs over every beam at every level.
+  const MatchResult fine = ScanMatcher(MatcherConfig{}).Optimize(map, start, beams);
+  EXPECT_EQ(m.Optimize(map, start, beams).laser_pose.x, fine.laser_pose.x);
+}
+
 INSTANTIATE_TEST_SUITE_P(Resolutions, RoomMatch, ::testing::Values(0.05, 0.02));
 
 // The kernel search, written cell by cell from the grid's public accessors: the nearest occupied

@@ -107,6 +107,17 @@ void BM_FilterUpdateCoarseLevels(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterUpdateCoarseLevels)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(200);
 
+// 30 particles with end points thinned to one per map cell (match_point_spacing_m = resolution) and
+// the climb's first 3 step sizes scoring end points 0.1 m apart, on N threads (argument).
+void BM_FilterUpdateThinned(benchmark::State& state) {
+  rbpf::RbpfConfig c = EveryScanUpdates();
+  c.match_point_spacing_m = c.grid.resolution_m;
+  c.matcher.coarse_levels = 3;
+  c.threads = static_cast<int>(state.range(0));
+  RunUpdates(state, c);
+}
+BENCHMARK(BM_FilterUpdateThinned)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(200)->UseRealTime();
+
 // One score evaluation of a 1081-beam scan against a room map at 0.02 m (the hill climber's unit of
 // work, about 70 per particle and update): kernel_size and free_check as arguments.
 void BM_MatcherScore(benchmark::State& state) {

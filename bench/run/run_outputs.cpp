@@ -124,7 +124,10 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
     << rm.FollowJson(run.follow_enabled) << ",\n  \"pipeline\": "
     << PipelineJson(result.pipeline->stats(), result.pipeline->tracker().Stats()) << ",\n  \"timing\": {\"sim_time_s\": "
     << result.sim_time_s << ", \"wall_time_s\": " << result.wall_time_s << ", \"real_time_factor\": " << sum.real_time_factor
-    << ", \"slam_finish_s\": " << result.slam_finish_s << "}\n}\n";
+    << ", \"slam_finish_s\": " << result.slam_finish_s
+    << ", \"slam_processed_updates\": " << result.slam_timing.processed_updates
+    << ", \"slam_mean_processed_update_ms\": " << result.slam_timing.MeanProcessedMs()
+    << ", \"slam_max_processed_update_ms\": " << 1e3 * result.slam_timing.processed_max_s << "}\n}\n";
   std::ofstream(dir + "metrics.json") << m.str();
 
   // Into place: replace an earlier result only now that everything is written.

@@ -1,5 +1,6 @@
 #include "bench/run/run_scenario.hpp"
 
+#include "bench/run/timed_slam.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/follow/follower.hpp"
 #include "core/slam/graph/graph_slam.hpp"
@@ -102,7 +103,14 @@ RunResult RunScenario(const ResolvedRun& run, const RunHooks& hooks, const std::
   RunResult result;
   sim::Simulation sim(run.scenario, run.sim, run.seed);
   perception::LegDetector detector(run.pipeline.perception);
-  result.pipeline = std::make_unique<pipeline::Pipeline>(run.pipeline, std::move(detector), MakeRunSlam(run));
+  std::unique_ptr<slam::Slam> backend = MakeRunSlam(run);
+  TimedSlam* timed = nullptr;
+  if (backend) {
+    auto t = std::make_unique<TimedSlam>(std::move(backend), clock_s);
+    timed = t.get();
+    backend = std::move(t);
+  }
+  result.pipeline = std::make_unique<pipeline::Pipeline>(run.pipeline, std::move(detector), std::move(backend));
   result.metrics = std::make_unique<RunMetrics>(run.scenario.geometry, run.scenario.robot.footprint.length_m,
                                                 run.scenario.robot.footprint.width_m);
   ClosedLoop loop(run, sim, *result.pipeline, *result.metrics, hooks, result);
@@ -139,6 +147,7 @@ RunResult RunScenario(const ResolvedRun& run, const RunHooks& hooks, const std::
   const double t_slam = clock_s();
   if (auto* s = result.pipeline->slam()) s->Finish();
   result.slam_finish_s = clock_s() - t_slam;
+  if (timed) result.slam_timing = timed->timing();
   result.wall_time_s = clock_s() - t0;
   return result;
 }

@@ -10,6 +10,7 @@
 
 #include "bench/run/run_config.hpp"
 #include "bench/run/run_metrics.hpp"
+#include "bench/run/timed_slam.hpp"
 #include "core/slam/slam.hpp"
 #include "core/types/occupancy_grid.hpp"
 
@@ -31,6 +32,7 @@ struct RunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;                      // measured by the caller's clock hook
   double slam_finish_s = 0.0;
+  SlamTiming slam_timing;                        // SLAM AddScan wall times (processed updates apart)
   bool route_completed = false;
   std::string termination;                       // why the run ended
 };

@@ -36,7 +36,25 @@ RbpfSlam::RbpfSlam(const RbpfConfig& config)
   particles_.resize(static_cast<std::size_t>(config_.particles), Particle{{}, {}, 0.0, 0.0, budget_grid_, nullptr});
 }
 
-RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) const {
+bool RbpfSlam::HasMatchBeam(const LaserScan& scan) const {
+  const double usable = std::min({config_.max_urange_m, config_.max_range_m, scan.range_max});
+  const std::size_t step = static_cast<std::size_t>(config_.lskip) + 1;
+  for (std::size_t i = 0; i < scan.size(); i += step)
+    if (scan.IsValid(i) && scan.ranges[i] <= usable) return true;
+  return false;
+}
+
+RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) {
+  if (beam_dirs_.dirs.size() != scan.size() || beam_dirs_.angle_min != scan.angle_min ||
+      beam_dirs_.angle_increment != scan.angle_increment) {
+    beam_dirs_.angle_min = scan.angle_min;
+    beam_dirs_.angle_increment = scan.angle_increment;
+    beam_dirs_.dirs.resize(scan.size());
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      const double a = scan.Angle(i);
+      beam_dirs_.dirs[i] = Eigen::Vector2d(std::cos(a), std::sin(a));
+    }
+  }
   Beams b;
   const double max_range = std::min(config_.max_range_m, scan.range_max);
   const double usable = std::min(config_.max_urange_m, max_range);
@@ -44,8 +62,7 @@ RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) const {
   const double spacing2 = config_.match_point_spacing_m * config_.match_point_spacing_m;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i) || scan.ranges[i] > max_range) continue;
-    const double a = scan.Angle(i);
-    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    const Eigen::Vector2d& dir = beam_dirs_.dirs[i];
     const double r = scan.ranges[i];
     // Matching beams: every (lskip+1)-th, and of those only end points at least
     // match_point_spacing_m from the previous one kept (scan order).
@@ -79,8 +96,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
     ++counters_.skipped_time_backwards;
     return;
   }
-  const Beams beams = PrepareBeams(scan);
-  if (beams.match.points.empty()) {
+  if (!HasMatchBeam(scan)) {
     ++counters_.skipped_no_beams;
     return;
   }
@@ -117,7 +133,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
     const Pose2 start = Finite(odom_at_scan.pose) ? odom_at_scan.pose : Pose2{};
     Particle& first = particles_.front();
     first.pose = first.pose_at_update = start;
-    Insert(first, beams);
+    Insert(first, PrepareBeams(scan));
     for (std::size_t i = 1; i < particles_.size(); ++i) {
       particles_[i].pose = particles_[i].pose_at_update = start;
       particles_[i].map = first.map;  // shares every tile
@@ -139,7 +155,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
       angular_since_update_ >= config_.angular_update_rad ||
       (config_.temporal_update_s >= 0 && scan.stamp_s - last_processed_stamp_s_ > config_.temporal_update_s)) {
     last_processed_stamp_s_ = scan.stamp_s;
-    ProcessScan(beams, pending_extra_xy_, pending_extra_theta_);
+    ProcessScan(PrepareBeams(scan), pending_extra_xy_, pending_extra_theta_);
     motion_since_update_ = Pose2{};
     linear_since_update_ = angular_since_update_ = 0.0;
     pending_extra_xy_ = pending_extra_theta_ = 0.0;

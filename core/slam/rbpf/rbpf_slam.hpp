@@ -90,7 +90,9 @@ class RbpfSlam : public Slam {
     std::vector<Eigen::Vector2d> ends;  // insertion end points (clipped to max_urange_m)
     std::vector<bool> hit;              // whether the end point is an obstacle
   };
-  Beams PrepareBeams(const LaserScan& scan) const;
+  Beams PrepareBeams(const LaserScan& scan);
+  // Whether PrepareBeams would give at least one matching beam (without building them).
+  bool HasMatchBeam(const LaserScan& scan) const;
   void ProcessScan(const Beams& beams, double extra_xy, double extra_theta);
   void Insert(Particle& p, const Beams& beams) const;
   // Calls work(i) for i in [0, n), on config_.threads threads (the calling one included).
@@ -102,6 +104,12 @@ class RbpfSlam : public Slam {
   ProposalSteps proposal_steps_;  // the config's steps with their defaults resolved
   Rng rng_;
   grid::LogOddsGrid budget_grid_;  // empty grid whose budget every particle map shares
+  // Unit beam directions of the last scan geometry (angle_min, angle_increment, beam count), so a
+  // scan with the same geometry costs no trigonometry.
+  struct BeamDirections {
+    double angle_min = 0.0, angle_increment = 0.0;
+    std::vector<Eigen::Vector2d> dirs;
+  } beam_dirs_;
   std::vector<Particle> particles_;
   RbpfCounters counters_;
   bool started_ = false;

@@ -260,18 +260,29 @@ TEST(RbpfSlam, FindsTheRobotAfterAJumpThatHidesMotion) {
   }
 }
 
+// The bound holds with the particles inserted on one thread or on two (a concurrent-write phase), and
+// is hit at the same scan.
 TEST(RbpfSlam, MemoryBoundGivesClearError) {
   const SimRun run = MakeRun(181);
-  RbpfConfig c = TestConfig();
-  c.grid.resolution_m = 0.02;
-  c.grid.max_memory_mb = 1.0;
-  RbpfSlam slam(c);
-  try {
-    for (std::size_t i = 0; i < run.scans.size(); ++i) slam.AddScan(run.scans[i], Odometry{0, run.odom[i], {}});
-    FAIL() << "expected the 1 MB bound to be exceeded";
-  } catch (const grid::MapMemoryError& e) {
-    EXPECT_NE(std::string(e.what()).find("max_memory_mb"), std::string::npos) << e.what();
+  std::vector<std::size_t> failed_at;
+  for (int threads : {1, 2}) {
+    RbpfConfig c = TestConfig();
+    c.grid.resolution_m = 0.02;
+    c.grid.max_memory_mb = 1.0;
+    c.threads = threads;
+    RbpfSlam slam(c);
+    std::size_t i = 0;
+    try {
+      for (; i < run.scans.size(); ++i) slam.AddScan(run.scans[i], Odometry{0, run.odom[i], {}});
+      FAIL() << "expected the 1 MB bound to be exceeded, " << threads << " threads";
+    } catch (const grid::MapMemoryError& e) {
+      EXPECT_NE(std::string(e.what()).find("max_memory_mb"), std::string::npos) << e.what();
+      EXPECT_LE(slam.LiveTiles() * grid::TileBudget::kTileBytes, 1048576u);
+      failed_at.push_back(i);
+    }
   }
+  ASSERT_EQ(failed_at.size(), 2u);
+  EXPECT_EQ(failed_at[0], failed_at[1]);
 }
 
 TEST(RbpfSlam, RejectsBadConfig) {

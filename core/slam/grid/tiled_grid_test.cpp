@@ -16,6 +16,13 @@ GridConfig Config(double res = 0.1) {
   return c;
 }
 
+// Config() with a memory bound of `tiles` tiles.
+GridConfig ConfigWithRoomFor(double tiles) {
+  GridConfig c = Config();
+  c.max_memory_mb = tiles * TileBudget::kTileBytes / 1048576.0;
+  return c;
+}
+
 TEST(LogOddsGrid, UnknownEverywhereWhenEmpty) {
   LogOddsGrid g(Config());
   EXPECT_EQ(g.LogOdds(0, 0), 0.0f);
@@ -192,9 +199,7 @@ TEST(LogOddsGrid, ConcurrentWritesToSharedTilesMatchSerialWrites) {
 // Inside a phase the bound counts every tile acquired since its start, so it holds however the
 // threads interleave, and the error names the key.
 TEST(LogOddsGrid, MemoryBoundHoldsInAConcurrentPhase) {
-  GridConfig c = Config();
-  c.max_memory_mb = 4.5 * TileBudget::kTileBytes / 1048576.0;  // room for 4 tiles
-  LogOddsGrid a(c);
+  LogOddsGrid a(ConfigWithRoomFor(4.5));
   a.Add(0, 0, 1.0f);
   a.Add(64, 0, 1.0f);
   LogOddsGrid b = a;  // 2 live tiles, both shared
@@ -203,7 +208,12 @@ TEST(LogOddsGrid, MemoryBoundHoldsInAConcurrentPhase) {
   b.BeginConcurrentWrites();
   a.Add(0, 0, 1.0f);
   a.Add(64, 0, 1.0f);  // a clones both: 4 tiles
-  EXPECT_THROW(b.Add(0, 0, 1.0f), MapMemoryError);
+  try {
+    b.Add(0, 0, 1.0f);
+    ADD_FAILURE() << "expected MapMemoryError";
+  } catch (const MapMemoryError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_memory_mb"), std::string::npos) << e.what();
+  }
   a.EndConcurrentWrites();
   b.EndConcurrentWrites();
   a.budget().EndPhase();
@@ -212,9 +222,7 @@ TEST(LogOddsGrid, MemoryBoundHoldsInAConcurrentPhase) {
 }
 
 TEST(LogOddsGrid, MemoryBoundGivesClearError) {
-  GridConfig c = Config();
-  c.max_memory_mb = 3.5 * TileBudget::kTileBytes / 1048576.0;  // room for 3 tiles
-  LogOddsGrid g(c);
+  LogOddsGrid g(ConfigWithRoomFor(3.5));
   g.Add(0, 0, 1.0f);
   g.Add(64, 0, 1.0f);
   g.Add(128, 0, 1.0f);

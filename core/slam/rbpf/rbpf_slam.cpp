@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <system_error>
 #include <thread>
 
@@ -137,6 +138,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
     for (std::size_t i = 1; i < particles_.size(); ++i) {
       particles_[i].pose = particles_[i].pose_at_update = start;
       particles_[i].map = first.map;  // shares every tile
+      particles_[i].twin_of = 0;
     }
     ++counters_.processed;
     force_update_ = false;
@@ -217,28 +219,44 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     double log_likelihood = 0.0;
     bool rejected = false;
   };
+  // Gaussian: climb from the odometry prediction (p.pose), except after bad odometry, whose wide
+  // extra noise is there to spread the search (then from the motion sample); GMapping: always from
+  // the motion sample. Climbing from the prediction, a twin (same pose and map as an earlier
+  // particle, see Particle::twin_of) climbs as that particle does, so its climb and fit are reused.
+  const bool from_prediction = gaussian && extra_xy == 0.0 && extra_theta == 0.0;
+  std::vector<std::size_t> leaders, twins;
+  for (std::size_t i = 0; i < n; ++i) (from_prediction && particles_[i].twin_of >= 0 ? twins : leaders).push_back(i);
+  std::vector<MatchResult> climbs(n);
+  std::vector<std::optional<GaussianProposal>> fits(n);
   std::vector<Outcome> outcomes(n);
-  ForEachParticle(n, [&](std::size_t i) {
-    const Particle& p = particles_[i];
+  // The outcome of particle i from the climb and fit of particle l (i itself or the one it twins).
+  auto finish = [&](std::size_t i, std::size_t l) {
     Outcome& o = outcomes[i];
-    // Gaussian: climb from the odometry prediction (p.pose), except after bad odometry, whose wide
-    // extra noise is there to spread the search (then from the motion sample); GMapping: always
-    // from the motion sample.
-    const bool from_prediction = gaussian && extra_xy == 0.0 && extra_theta == 0.0;
-    const MatchResult m = matcher_.Optimize(p.map, (from_prediction ? p.pose : sampled[i]) * mount, beams.match,
-                                            beams.coarse.points.empty() ? nullptr : &beams.coarse);
-    o.rejected = !(m.score > config_.minimum_score);
-    if (gaussian && !o.rejected) {
-      const MotionPrior prior{p.pose_at_update, motion_since_update_, config_.motion, extra_xy, extra_theta};
-      const GaussianProposal g =
-          FitGaussianProposal(matcher_, p.map, beams.match, mount, m.laser_pose * mount_inv, prior, proposal_steps_);
-      o.pose = DrawFrom(g, normals[i]);
-      o.log_likelihood = g.log_eta;
+    o.rejected = !(climbs[l].score > config_.minimum_score);
+    if (fits[l]) {
+      o.pose = DrawFrom(*fits[l], normals[i]);
+      o.log_likelihood = fits[l]->log_eta;
       return;
     }
-    o.pose = o.rejected ? sampled[i] : m.laser_pose * mount_inv;
-    o.log_likelihood = matcher_.LikelihoodAndScore(p.map, o.pose * mount, beams.match).log_likelihood;
+    o.pose = o.rejected ? sampled[i] : climbs[l].laser_pose * mount_inv;
+    o.log_likelihood = matcher_.LikelihoodAndScore(particles_[i].map, o.pose * mount, beams.match).log_likelihood;
+  };
+  ForEachParticle(leaders.size(), [&](std::size_t k) {
+    const std::size_t i = leaders[k];
+    const Particle& p = particles_[i];
+    climbs[i] = matcher_.Optimize(p.map, (from_prediction ? p.pose : sampled[i]) * mount, beams.match,
+                                  beams.coarse.points.empty() ? nullptr : &beams.coarse);
+    if (gaussian && climbs[i].score > config_.minimum_score) {
+      const MotionPrior prior{p.pose_at_update, motion_since_update_, config_.motion, extra_xy, extra_theta};
+      fits[i] = FitGaussianProposal(matcher_, p.map, beams.match, mount, climbs[i].laser_pose * mount_inv, prior,
+                                    proposal_steps_);
+    }
+    finish(i, i);
   });
+  ForEachParticle(twins.size(), [&](std::size_t k) {
+    finish(twins[k], static_cast<std::size_t>(particles_[twins[k]].twin_of));
+  });
+  for (Particle& p : particles_) p.twin_of = -1;  // their poses differ from here on
   std::vector<double> log_weights;
   log_weights.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -257,29 +275,43 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     const std::vector<int> parents = LowVarianceResample(w, rng_);
     std::vector<Particle> next;
     next.reserve(particles_.size());
+    std::vector<int> first_copy(particles_.size(), -1);  // per parent: its first copy in `next`
     for (int i : parents) {
       next.push_back(particles_[static_cast<std::size_t>(i)]);  // map tiles and path shared
       next.back().log_weight = 0.0;
+      int& first = first_copy[static_cast<std::size_t>(i)];
+      if (first >= 0) next.back().twin_of = first;
+      else first = static_cast<int>(next.size()) - 1;
     }
     particles_ = std::move(next);
   }
   // Map insertion, one particle per thread: in a concurrent-write phase each grid clones every tile
   // it shared at the start, so no grid writes a tile another may be cloning. The phase is used for
-  // any thread count, so maps and tile statistics do not depend on it.
+  // any thread count, so maps and tile statistics do not depend on it. A twin (a copy made by this
+  // resampling) would write the same cells at the same pose: it drops its map first, so the one it
+  // twins may write tiles in place, and then shares that particle's new map.
+  for (Particle& p : particles_) {
+    p.pose_at_update = p.pose;
+    if (p.twin_of >= 0) p.map = budget_grid_;
+  }
+  std::vector<std::size_t> writers;
+  for (std::size_t i = 0; i < n; ++i)
+    if (particles_[i].twin_of < 0) writers.push_back(i);
   budget_grid_.budget().BeginPhase();
-  for (Particle& p : particles_) p.map.BeginConcurrentWrites();
+  for (std::size_t i : writers) particles_[i].map.BeginConcurrentWrites();
   struct PhaseEnd {
     RbpfSlam& slam;
     ~PhaseEnd() {
       for (Particle& p : slam.particles_) p.map.EndConcurrentWrites();
       slam.budget_grid_.budget().EndPhase();
     }
-  } phase_end{*this};
-  ForEachParticle(n, [&](std::size_t i) {
-    Particle& p = particles_[i];
-    p.pose_at_update = p.pose;
-    Insert(p, beams);
-  });
+  };
+  {
+    PhaseEnd phase_end{*this};
+    ForEachParticle(writers.size(), [&](std::size_t k) { Insert(particles_[writers[k]], beams); });
+  }
+  for (Particle& p : particles_)
+    if (p.twin_of >= 0) p.map = particles_[static_cast<std::size_t>(p.twin_of)].map;
 }
 
 void RbpfSlam::AppendPaths(double stamp_s) {

@@ -82,6 +82,9 @@ class RbpfSlam : public Slam {
     double weight_sum = 0;  // since the start (picks the best particle)
     grid::LogOddsGrid map;
     std::shared_ptr<PathNode> path;
+    // Index of an earlier particle with this one's pose_at_update and map (a copy made by the last
+    // resampling, or at the first scan), until the next climb; -1 otherwise.
+    int twin_of = -1;
   };
   // Beams of one scan in the laser frame, split for matching and for map insertion.
   struct Beams {

@@ -196,6 +196,30 @@ TEST(RbpfSlam, ThreadCountDoesNotChangeTheResult) {
   }
 }
 
+// Copies made by a resampling are inserted once: right after an update that resampled, particles
+// at one pose (copies of one parent) hold one map, every tile shared.
+TEST(RbpfSlam, CopiesFromResamplingShareTheirInsertedMap) {
+  const SimRun run = MakeRun(181);
+  RbpfConfig c = TestConfig();
+  c.resample_threshold = 1.0;  // resample at every update
+  RbpfSlam slam(c);
+  int same_pose_pairs = 0;
+  for (std::size_t s = 0; s < run.scans.size(); ++s) {
+    const std::size_t before = slam.counters().resamplings;
+    slam.AddScan(run.scans[s], Odometry{0, run.odom[s], {}});
+    if (slam.counters().resamplings == before) continue;
+    for (int i = 0; i < slam.particle_count(); ++i)
+      for (int j = i + 1; j < slam.particle_count(); ++j) {
+        const Pose2 a = slam.ParticlePose(i), b = slam.ParticlePose(j);
+        if (a.x != b.x || a.y != b.y || a.theta != b.theta) continue;
+        ++same_pose_pairs;
+        EXPECT_EQ(slam.ParticleMap(j).SharedTileCount(slam.ParticleMap(i)), slam.ParticleMap(i).TileCount())
+            << "scan " << s << ", particles " << i << " and " << j;
+      }
+  }
+  EXPECT_GE(same_pose_pairs, 4);
+}
+
 TEST(RbpfSlam, SkipsAndCountsBadScans) {
   const SimRun run = MakeRun(181);
   RbpfSlam slam(TestConfig());

@@ -299,19 +299,18 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     if (particles_[i].twin_of < 0) writers.push_back(i);
   budget_grid_.budget().BeginPhase();
   for (std::size_t i : writers) particles_[i].map.BeginConcurrentWrites();
+  // Ends the phase and hands the twins their maps also when an insertion throws (memory bound), so
+  // every twin holds what the particle it twins holds.
   struct PhaseEnd {
     RbpfSlam& slam;
     ~PhaseEnd() {
       for (Particle& p : slam.particles_) p.map.EndConcurrentWrites();
       slam.budget_grid_.budget().EndPhase();
+      for (Particle& p : slam.particles_)
+        if (p.twin_of >= 0) p.map = slam.particles_[static_cast<std::size_t>(p.twin_of)].map;
     }
-  };
-  {
-    PhaseEnd phase_end{*this};
-    ForEachParticle(writers.size(), [&](std::size_t k) { Insert(particles_[writers[k]], beams); });
-  }
-  for (Particle& p : particles_)
-    if (p.twin_of >= 0) p.map = particles_[static_cast<std::size_t>(p.twin_of)].map;
+  } phase_end{*this};
+  ForEachParticle(writers.size(), [&](std::size_t k) { Insert(particles_[writers[k]], beams); });
 }
 
 void RbpfSlam::AppendPaths(double stamp_s) {

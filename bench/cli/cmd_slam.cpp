@@ -18,6 +18,7 @@
 #include "bench/cli/slam_backends.hpp"
 #include "bench/export/map_io.hpp"
 #include "bench/export/trajectory_io.hpp"
+#include "bench/run/timed_slam.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/perception/perception_config.hpp"
 #include "core/pipeline/pipeline.hpp"
@@ -183,7 +184,12 @@ void RunSlam(const std::string& log, const std::string& backend, const std::stri
   if (in.scans.empty()) throw std::runtime_error(log + ": no laser scans");
   if (stationary) MakeStationary(in);
   if (noise_seed) AddOdometryNoise(in, *noise_seed, 0.05, 0.05);
-  std::unique_ptr<slam::Slam> backend_slam = MakeSlamBackend(backend, options);
+  using Clock = std::chrono::steady_clock;
+  auto clock_s = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
+  // The back end's own AddScan calls are timed (the tracker and filter apart).
+  auto timed = std::make_unique<run::TimedSlam>(MakeSlamBackend(backend, options), clock_s);
+  const run::TimedSlam& timing = *timed;
+  std::unique_ptr<slam::Slam> backend_slam = std::move(timed);
   // With the filter, the pipeline owns the back end and feeds it the filtered scans.
   std::unique_ptr<pipeline::Pipeline> pipe;
   if (filter) {
@@ -194,24 +200,13 @@ void RunSlam(const std::string& log, const std::string& backend, const std::stri
     pipe = std::make_unique<pipeline::Pipeline>(pc, perception::LegDetector(pc.perception), std::move(backend_slam));
   }
   slam::Slam* s = pipe ? pipe->slam() : backend_slam.get();
-  const auto* rbpf = dynamic_cast<const slam::rbpf::RbpfSlam*>(s);
-  using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  double processed_s = 0.0;
-  std::size_t processed = 0;
   for (std::size_t i = 0; i < in.scans.size(); ++i) {
-    const std::size_t before = rbpf ? rbpf->counters().processed : 0;
-    const auto a = Clock::now();
     if (pipe) {
       if (std::isfinite(in.odom[i].pose.x)) pipe->AddOdometry(in.odom[i]);
       pipe->AddScan(in.scans[i]);
     } else {
       s->AddScan(in.scans[i], in.odom[i]);
-    }
-    const double dt = std::chrono::duration<double>(Clock::now() - a).count();
-    if (rbpf && rbpf->counters().processed > before) {
-      processed_s += dt;
-      ++processed;
     }
   }
   s->Finish();
@@ -224,9 +219,9 @@ void RunSlam(const std::string& log, const std::string& backend, const std::stri
   exporter::WriteTum(traj, out_dir + "/trajectory.tum");
   exporter::SaveMap(s->Map(), out_dir + "/map");
   const double mean_ms = 1e3 * wall_s / static_cast<double>(in.scans.size());
-  const double mean_proc_ms = processed ? 1e3 * processed_s / static_cast<double>(processed) : 0.0;
-  WriteMetrics(out_dir + "/metrics.json", log, backend, *s, in.scans.size(), wall_s, mean_ms, mean_proc_ms, processed,
-               pipe.get());
+  const double mean_proc_ms = timing.timing().MeanProcessedMs();
+  WriteMetrics(out_dir + "/metrics.json", log, backend, *s, in.scans.size(), wall_s, mean_ms, mean_proc_ms,
+               timing.timing().processed_updates, pipe.get());
   std::printf("%s: %zu scans (%s), %zu poses, wall %.2f s (%.2f ms/scan, %.2f ms per processed update) -> %s\n",
               s->Name().c_str(), in.scans.size(), in.kind.c_str(), traj.size(), wall_s, mean_ms, mean_proc_ms,
               out_dir.c_str());

@@ -171,39 +171,22 @@ Eigen::Vector2d LogOddsGrid::HitMean(int ix, int iy) const {
 }
 
 void LogOddsGrid::InsertRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit) {
-  Reserve(from, to);
-  Traverse(from, to, 1);
-  UpdateEnd(to, end_is_hit, nullptr);
+  Ray(from, to, end_is_hit, nullptr);
 }
 
 void LogOddsGrid::InsertBeam(const Eigen::Vector2d& origin, const Eigen::Vector2d& end, bool end_is_hit) {
-  const Eigen::Vector2i from = CellOf(origin), to = CellOf(end);
+  Ray(CellOf(origin), CellOf(end), end_is_hit, end_is_hit ? &end : nullptr);
+}
+
+void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit,
+                      const Eigen::Vector2d* end_point) {
   Reserve(from, to);
-  Traverse(from, to, 1);
-  UpdateEnd(to, end_is_hit, end_is_hit ? &end : nullptr);
-}
-
-void LogOddsGrid::InsertBeams(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& ends,
-                              const std::vector<bool>& end_is_hit) {
-  if (ends.size() != end_is_hit.size()) throw std::invalid_argument("InsertBeams: ends and end_is_hit differ in size");
-  const Eigen::Vector2i from = CellOf(origin);
-  for (std::size_t i = 0; i < ends.size();) {
-    // A run of beams ending in one cell: the same Bresenham cells, walked once with a miss per beam.
-    const Eigen::Vector2i to = CellOf(ends[i]);
-    std::size_t j = i + 1;
-    while (j < ends.size() && CellOf(ends[j]) == to) ++j;
-    Reserve(from, to);
-    Traverse(from, to, static_cast<int>(j - i));
-    for (; i < j; ++i) UpdateEnd(to, end_is_hit[i], end_is_hit[i] ? &ends[i] : nullptr);
-  }
-}
-
-void LogOddsGrid::Traverse(const Eigen::Vector2i& from, const Eigen::Vector2i& to, int misses) {
-  const float miss = config_.miss_logodds, clamp = config_.clamp_logodds, occ = config_.occupied_logodds;
+  const float miss = config_.miss_logodds, hit = config_.hit_logodds, clamp = config_.clamp_logodds;
+  const float occ = config_.occupied_logodds;
   // Bresenham's line algorithm over all octants. The cells before `to` get `miss` (< 0, so only the
-  // lower clamp can apply) `misses` times, as many single walks would; the walk runs tile by tile so
-  // the copy-on-write lookup happens once per tile entered: within this call no copy of the grid can
-  // be made, so a tile made writable stays exclusively ours.
+  // lower clamp can apply); the walk runs tile by tile so the copy-on-write lookup happens once per
+  // tile entered: within this call no copy of the grid can be made, so a tile made writable stays
+  // exclusively ours.
   int x = from.x(), y = from.y();
   const int dx = std::abs(to.x() - x), dy = -std::abs(to.y() - y);
   const int sx = x < to.x() ? 1 : -1, sy = y < to.y() ? 1 : -1;
@@ -214,8 +197,7 @@ void LogOddsGrid::Traverse(const Eigen::Vector2i& from, const Eigen::Vector2i& t
     do {
       const std::size_t i = static_cast<std::size_t>(TileIndex(x, y));
       const float before = t.logodds[i];
-      float v = before;
-      for (int k = 0; k < misses; ++k) v = std::max(v + miss, -clamp);
+      const float v = std::max(before + miss, -clamp);
       t.logodds[i] = v;
       // A miss only lowers the log-odds, so the bit can only clear; that is rare along a ray.
       if (before > occ && v <= occ) SetOccupiedBit(t, x, y, false);
@@ -230,14 +212,10 @@ void LogOddsGrid::Traverse(const Eigen::Vector2i& from, const Eigen::Vector2i& t
       }
     } while ((x != to.x() || y != to.y()) && (x >> kTileBits) == tx && (y >> kTileBits) == ty);
   }
-}
-
-void LogOddsGrid::UpdateEnd(const Eigen::Vector2i& to, bool end_is_hit, const Eigen::Vector2d* end_point) {
-  const float clamp = config_.clamp_logodds;
   Tile& last = Writable(to.x() >> kTileBits, to.y() >> kTileBits);
   const std::size_t i = static_cast<std::size_t>(TileIndex(to.x(), to.y()));
-  last.logodds[i] = std::clamp(last.logodds[i] + (end_is_hit ? config_.hit_logodds : config_.miss_logodds), -clamp, clamp);
-  SetOccupiedBit(last, to.x(), to.y(), last.logodds[i] > config_.occupied_logodds);
+  last.logodds[i] = std::clamp(last.logodds[i] + (end_is_hit ? hit : miss), -clamp, clamp);
+  SetOccupiedBit(last, to.x(), to.y(), last.logodds[i] > occ);
   if (end_point != nullptr) {
     // Running mean of the end points in the cell, quantised relative to the cell centre.
     Tile::HitMean& m = last.hits[i];

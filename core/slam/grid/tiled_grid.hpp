@@ -162,11 +162,6 @@ class LogOddsGrid {
   // Beam from map-frame point `origin` to `end`: InsertRay over their cells, and when end_is_hit the
   // end point joins its cell's hit mean.
   void InsertBeam(const Eigen::Vector2d& origin, const Eigen::Vector2d& end, bool end_is_hit);
-  // InsertBeam for every beam of a scan from one origin, in order, with the same result cell for
-  // cell; consecutive beams ending in one cell share one walk of their common Bresenham line.
-  // Throws std::invalid_argument when the two vectors differ in size.
-  void InsertBeams(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& ends,
-                   const std::vector<bool>& end_is_hit);
   // Makes the stored area cover the box [lo, hi] of cells (throws MapMemoryError past max_extent_m).
   void Reserve(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi);
 
@@ -198,11 +193,7 @@ class LogOddsGrid {
   Tile& Writable(int tx, int ty);  // allocates or clones when shared (slot must exist)
 
   std::shared_ptr<Tile> NewTile(const Tile* copy_from);
-  // The cells of the Bresenham line from `from` up to (not including) `to` get `misses` misses; the
-  // stored area must cover both.
-  void Traverse(const Eigen::Vector2i& from, const Eigen::Vector2i& to, int misses);
-  // The end cell of a beam: a hit (its end point joins the cell's hit mean when given) or a miss.
-  void UpdateEnd(const Eigen::Vector2i& to, bool end_is_hit, const Eigen::Vector2d* end_point);
+  void Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool end_is_hit, const Eigen::Vector2d* end_point);
 
   GridConfig config_;
   double inv_res_;

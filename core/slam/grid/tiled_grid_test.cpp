@@ -116,33 +116,6 @@ TEST(LogOddsGrid, RayMarksFreeCellsAndHitEnd) {
   EXPECT_FLOAT_EQ(g.LogOdds(0, 0), 2 * g.config().miss_logodds);
 }
 
-// A scan's beams inserted together give the grid, cell for cell and hit mean for hit mean, of the
-// beams inserted one by one, also where runs of beams end in one cell (dense close beams).
-TEST(LogOddsGrid, InsertBeamsMatchesBeamByBeamInsertion) {
-  LogOddsGrid one(Config(0.05)), all(Config(0.05));
-  const Eigen::Vector2d origin(0.013, -0.021);
-  std::vector<Eigen::Vector2d> ends;
-  std::vector<bool> hits;
-  for (int i = 0; i < 1081; ++i) {
-    const double a = -2.35 + i * 0.00436, r = 0.5 + 2.0 * std::abs(std::sin(3 * a)) + (i % 97 == 0 ? 6.0 : 0.0);
-    ends.push_back(origin + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
-    hits.push_back(i % 13 != 0);
-  }
-  for (std::size_t i = 0; i < ends.size(); ++i) one.InsertBeam(origin, ends[i], hits[i]);
-  all.InsertBeams(origin, ends, hits);
-  Eigen::Vector2i lo, hi;
-  one.Bounds(lo, hi);
-  std::size_t shared_end_cells = 0;
-  for (std::size_t i = 1; i < ends.size(); ++i) shared_end_cells += one.CellOf(ends[i]) == one.CellOf(ends[i - 1]);
-  EXPECT_GT(shared_end_cells, 100u);
-  for (int y = lo.y(); y < hi.y(); ++y)
-    for (int x = lo.x(); x < hi.x(); ++x) {
-      ASSERT_EQ(one.LogOdds(x, y), all.LogOdds(x, y)) << x << ", " << y;
-      ASSERT_EQ(one.HitMean(x, y), all.HitMean(x, y)) << x << ", " << y;
-    }
-  EXPECT_THROW(all.InsertBeams(origin, ends, std::vector<bool>(3, true)), std::invalid_argument);
-}
-
 TEST(LogOddsGrid, RayAcrossSharedTilesClonesOnlyTouchedTiles) {
   LogOddsGrid a(Config());
   a.InsertRay({0, 0}, {300, 0}, true);  // 5 tiles long

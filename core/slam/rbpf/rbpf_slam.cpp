@@ -82,9 +82,7 @@ RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) {
 void RbpfSlam::Insert(Particle& p, const Beams& beams) const {
   const Pose2 laser = p.pose * config_.laser_pose_on_base;
   const Eigen::Vector2d origin = laser.Translation();
-  std::vector<Eigen::Vector2d> ends(beams.ends.size());
-  for (std::size_t i = 0; i < ends.size(); ++i) ends[i] = laser.Transform(beams.ends[i]);
-  p.map.InsertBeams(origin, ends, beams.hit);
+  for (std::size_t i = 0; i < beams.ends.size(); ++i) p.map.InsertBeam(origin, laser.Transform(beams.ends[i]), beams.hit[i]);
 }
 
 void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {

@@ -119,7 +119,7 @@ void BM_FilterUpdateThinned(benchmark::State& state) {
 BENCHMARK(BM_FilterUpdateThinned)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(200)->UseRealTime();
 
 // One score evaluation of a 1081-beam scan against a room map at 0.02 m (the hill climber's unit of
-// work, about 70 per particle and update): kernel_size and free_check as arguments.
+// work, about 40-70 per particle and update): kernel_size and free_check as arguments.
 void BM_MatcherScore(benchmark::State& state) {
   const auto room = rbpf::testing::AsymmetricRoom();
   grid::GridConfig g;

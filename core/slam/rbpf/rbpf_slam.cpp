@@ -60,21 +60,19 @@ RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) {
   const double max_range = std::min(config_.max_range_m, scan.range_max);
   const double usable = std::min(config_.max_urange_m, max_range);
   const std::size_t step = static_cast<std::size_t>(config_.lskip) + 1;
-  const double spacing2 = config_.match_point_spacing_m * config_.match_point_spacing_m;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i) || scan.ranges[i] > max_range) continue;
     const Eigen::Vector2d& dir = beam_dirs_.dirs[i];
     const double r = scan.ranges[i];
-    // Matching beams: every (lskip+1)-th, and of those only end points at least
-    // match_point_spacing_m from the previous one kept (scan order).
-    if (r <= usable && i % step == 0 &&
-        (b.match.points.empty() || (dir * r - b.match.points.back()).squaredNorm() >= spacing2)) {
+    if (r <= usable && i % step == 0) {  // matching beams: every (lskip+1)-th
       b.match.points.push_back(dir * r);
       b.match.dirs.push_back(dir);
     }
     b.ends.push_back(dir * std::min(r, usable));
     b.hit.push_back(r <= usable);
   }
+  // Of those, only end points at least match_point_spacing_m from the previous one kept.
+  if (config_.match_point_spacing_m > 0) b.match = ThinBeams(b.match, config_.match_point_spacing_m);
   if (config_.matcher.coarse_levels > 0) b.coarse = ThinBeams(b.match, config_.matcher.coarse_point_spacing_m);
   return b;
 }

@@ -7,12 +7,12 @@
 namespace mwf::run {
 
 TimedSlam::TimedSlam(std::unique_ptr<slam::Slam> inner, std::function<double()> clock_s)
-    : inner_(std::move(inner)), clock_s_(std::move(clock_s)) {}
+    : inner_(std::move(inner)),
+      rbpf_(dynamic_cast<const slam::rbpf::RbpfSlam*>(inner_.get())),
+      clock_s_(std::move(clock_s)) {}
 
 std::size_t TimedSlam::ProcessedCount() const {
-  if (const auto* rbpf = dynamic_cast<const slam::rbpf::RbpfSlam*>(inner_.get()))
-    return static_cast<std::size_t>(rbpf->counters().processed);
-  return timing_.scans;
+  return rbpf_ ? static_cast<std::size_t>(rbpf_->counters().processed) : timing_.scans;
 }
 
 void TimedSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {

@@ -10,6 +10,10 @@
 
 #include "core/slam/slam.hpp"
 
+namespace mwf::slam::rbpf {
+class RbpfSlam;
+}  // namespace mwf::slam::rbpf
+
 namespace mwf::run {
 
 struct SlamTiming {
@@ -37,6 +41,7 @@ class TimedSlam : public slam::Slam {
  private:
   std::size_t ProcessedCount() const;
   std::unique_ptr<slam::Slam> inner_;
+  const slam::rbpf::RbpfSlam* rbpf_;  // inner_ when it is the rbpf back end, else null
   std::function<double()> clock_s_;
   SlamTiming timing_;
 };

@@ -11,3 +11,9 @@ add_test(NAME cli.SlamOnABagWithoutOdometry
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/slam_bag.sh $<TARGET_FILE:mwf> ${MWF_SHARED_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_slam_bag)
 set_tests_properties(cli.SlamOnABagWithoutOdometry PROPERTIES LABELS data SKIP_RETURN_CODE 77)
+
+# The parameter sweep script over `mwf run --set` (simulation only, no data needed).
+add_test(NAME cli.SweepOfZeta
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/sweep.sh $<TARGET_FILE:mwf> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep)
+set_tests_properties(cli.SweepOfZeta PROPERTIES LABELS scenario)

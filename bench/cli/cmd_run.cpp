@@ -22,6 +22,7 @@ struct RunArgs {
   std::uint64_t seed = 0;
   bool no_bag = false;
   bool no_images = false;
+  bool check = false;
 };
 
 double WallClockS() {
@@ -37,6 +38,10 @@ void Run(RunArgs& a, CLI::App* c) {
   a.o.write_bag = !a.no_bag;
   a.o.write_images = !a.no_images;
   const mwf::run::ResolvedRun run = mwf::run::ResolveRun(a.o);
+  if (a.check) {  // everything validated: show what the run would use, run nothing
+    std::printf("%s\n", YAML::Dump(mwf::run::RunToYaml(run)).c_str());
+    return;
+  }
   const std::string partial = mwf::run::BeginRunFolder(run.out_dir);
 
   mwf::run::RunHooks hooks;
@@ -108,7 +113,13 @@ const mwf::cli::Registrar kRun("run", [](CLI::App& app) {
   c->add_option("--seed", a->seed, "Seed (default: the scenario's)");
   c->add_option("--out", a->o.out_dir, "Run folder (default out/<scenario>/<slam>-<filtered|raw>-s<seed>)");
   c->add_option("--gt-map", a->o.gt_map_yaml, "map.yaml of the no-people run: ADNN as in the paper");
+  c->add_option("--set", a->o.set,
+                 "Override a module parameter of the scenario, SECTION.KEY=VALUE (repeatable), e.g. "
+                 "--set filter.zeta_m=0.3 --set perception.cluster_distance_m=0.1")
+      ->allow_extra_args(false)  // one value per --set, so a scenario after it stays positional
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   c->add_flag("--no-bag", a->no_bag, "Do not write log.bag");
+  c->add_flag("--check", a->check, "Validate the scenario and every module's parameters, print the resolved run.yaml, run nothing");
   c->add_flag("--no-images", a->no_images, "Do not render PNG images");
   c->callback([a, c] { Run(*a, c); });
 });

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "bench/run/run_scenario.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/filter/people_filter.hpp"
 #include "core/follow/follower_config.hpp"
@@ -44,6 +45,8 @@ bool HasLeader(const scenario::Scenario& s) {
   return false;
 }
 
+void ResolveModules(ResolvedRun& r);
+
 }  // namespace
 
 ResolvedRun ResolveRun(const RunOptions& options) {
@@ -52,7 +55,37 @@ ResolvedRun ResolveRun(const RunOptions& options) {
   if (options.slam != "rbpf" && options.slam != "graph" && options.slam != "none")
     throw std::invalid_argument("--slam must be rbpf, graph or none, got '" + options.slam + "'");
   r.scenario = scenario::LoadScenario(options.scenario_path);
+  for (const std::string& arg : options.set) {
+    r.overrides.push_back(config::ParseOverride(arg));
+    config::ApplyOverride(r.scenario.parameters, r.overrides.back(), "parameters");
+  }
   r.seed = options.seed.value_or(r.scenario.seed);
+  NamingOverrides(r.overrides, [&] { ResolveModules(r); });
+  r.follow_enabled = options.drive == Drive::kFollow || (options.drive == Drive::kAuto && HasLeader(r.scenario));
+  if (options.drive == Drive::kFollow && !HasLeader(r.scenario))
+    throw std::invalid_argument(r.scenario.file + ": --drive follow needs a person with role leader");
+  r.out_dir = options.out_dir.empty() ? DefaultOutDir(r) : options.out_dir;
+  MakeRunSlam(r);  // validates the back end's parameters now, before a run folder is made (maps start empty)
+  return r;
+}
+
+void NamingOverrides(const std::vector<config::Override>& overrides, const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const config::ConfigError& e) {
+    if (overrides.empty()) throw;
+    throw config::ConfigError(config::NameOverrides(e.what(), overrides, "parameters"));
+  } catch (const std::invalid_argument& e) {
+    if (overrides.empty()) throw;
+    throw std::invalid_argument(config::NameOverrides(e.what(), overrides, "parameters"));
+  }
+}
+
+namespace {
+
+// The simulator's and robot modules' configurations from r.scenario.parameters.
+void ResolveModules(ResolvedRun& r) {
+  const RunOptions& options = r.options;
   r.sim = sim::SimConfigFor(r.scenario);
 
   const std::string& file = r.scenario.parameters_file.empty() ? r.scenario.file : r.scenario.parameters_file;
@@ -86,13 +119,9 @@ ResolvedRun ResolveRun(const RunOptions& options) {
   const YAML::Node& chosen = options.slam == "graph" ? graph : rbpf;
   if (chosen.IsDefined()) r.slam_parameters = chosen;
   params.Finish();
-
-  r.follow_enabled = options.drive == Drive::kFollow || (options.drive == Drive::kAuto && HasLeader(r.scenario));
-  if (options.drive == Drive::kFollow && !HasLeader(r.scenario))
-    throw std::invalid_argument(r.scenario.file + ": --drive follow needs a person with role leader");
-  r.out_dir = options.out_dir.empty() ? DefaultOutDir(r) : options.out_dir;
-  return r;
 }
+
+}  // namespace
 
 YAML::Node RunToYaml(const ResolvedRun& r) {
   YAML::Node y;
@@ -107,6 +136,11 @@ YAML::Node RunToYaml(const ResolvedRun& r) {
   y["duration_s"] = r.scenario.duration_s;
   y["simulator"] = sim::SimConfigToYaml(r.sim);
   y["parameters"] = r.scenario.parameters ? YAML::Clone(r.scenario.parameters) : YAML::Node(YAML::NodeType::Map);
+  if (!r.options.set.empty()) {
+    YAML::Node set(YAML::NodeType::Sequence);
+    for (const std::string& arg : r.options.set) set.push_back(arg);
+    y["set"] = set;
+  }
   return y;
 }
 

@@ -5,10 +5,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/config/yaml_override.hpp"
 #include "core/follow/follower.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "sim/engine/sim_config.hpp"
@@ -28,6 +30,9 @@ struct RunOptions {
   std::string gt_map_yaml;              // optional no-people map (the paper's ground truth)
   bool write_bag = true;
   bool write_images = true;
+  // `--set SECTION.KEY=VALUE` overrides of the scenario's `parameters` (applied in order, after the
+  // file's own), e.g. "filter.zeta_m=0.3" or "perception.cluster_distance_m=0.1".
+  std::vector<std::string> set;
 };
 
 // A time interval [start_s, end_s) during which a sensor delivers nothing (fault injection:
@@ -52,17 +57,23 @@ struct ResolvedRun {
   follow::FollowerConfig follow;
   FaultConfig faults;
   YAML::Node slam_parameters;  // the `rbpf:` or `graph:` mapping (may be null)
+  std::vector<config::Override> overrides;  // options.set, parsed (already in scenario.parameters)
   bool follow_enabled = false;
   std::string out_dir;
 };
 
-// Loads the scenario and resolves every module's configuration. Sections of `parameters`:
-// sim, robot, laser, odometry, driver (the simulator), perception, tracker, filter, follow,
-// rbpf, graph, faults; any other key is an error naming it.
+// Loads the scenario, applies options.set to its `parameters` and resolves every module's
+// configuration. Sections of `parameters`: sim, robot, laser, odometry, driver (the simulator),
+// perception, tracker, filter, follow, rbpf, graph, faults; any other key is an error naming it (and
+// the `--set` argument when it came from one).
 ResolvedRun ResolveRun(const RunOptions& options);
 
+// Runs f(); a ConfigError or std::invalid_argument it throws about a key that an override set is
+// rethrown naming the `--set` argument (config::NameOverrides).
+void NamingOverrides(const std::vector<config::Override>& overrides, const std::function<void()>& f);
+
 // The resolved run as YAML (run.yaml): options, seed, scenario file, simulator configuration and
-// the parameter overrides — enough to rerun it exactly.
+// the parameter overrides (those of `--set` included, and listed as `set:`) — enough to rerun it exactly.
 YAML::Node RunToYaml(const ResolvedRun& run);
 
 }  // namespace mwf::run

@@ -11,8 +11,19 @@
 #include "sim/engine/simulation.hpp"
 
 namespace mwf::run {
+namespace {
+std::unique_ptr<slam::Slam> MakeSlamOf(const ResolvedRun& run);
+}  // namespace
 
 std::unique_ptr<slam::Slam> MakeRunSlam(const ResolvedRun& run) {
+  std::unique_ptr<slam::Slam> slam;
+  NamingOverrides(run.overrides, [&] { slam = MakeSlamOf(run); });
+  return slam;
+}
+
+namespace {
+
+std::unique_ptr<slam::Slam> MakeSlamOf(const ResolvedRun& run) {
   const std::string& file = run.scenario.parameters_file.empty() ? run.scenario.file : run.scenario.parameters_file;
   if (run.options.slam == "rbpf") {
     config::MapReader r(run.slam_parameters, file, "parameters.rbpf");
@@ -30,8 +41,6 @@ std::unique_ptr<slam::Slam> MakeRunSlam(const ResolvedRun& run) {
   }
   return nullptr;
 }
-
-namespace {
 
 // Glue between the simulator and the robot-side modules; one instance per run.
 class ClosedLoop : public sim::SimObserver {

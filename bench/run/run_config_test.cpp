@@ -1,0 +1,62 @@
+// ResolveRun's `--set` overrides (RunOptions::set): applied over the scenario's own parameters,
+// recorded in run.yaml, and their errors name the argument before anything runs.
+#include "bench/run/run_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+namespace mwf::run {
+namespace {
+
+RunOptions Options(std::vector<std::string> set, const std::string& slam = "rbpf") {
+  RunOptions o;
+  o.scenario_path = std::string(MWF_SOURCE_DIR) + "/worlds/scenarios/corridor_2_people.yaml";
+  o.slam = slam;
+  o.set = std::move(set);
+  return o;
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunConfig, SetOverridesModuleParameters) {
+  const ResolvedRun base = ResolveRun(Options({}));
+  const ResolvedRun r = ResolveRun(Options({"filter.zeta_m=0.5", "perception.cluster_distance_m=0.1",
+                                            "laser.noise_near_bound_m=0.02", "rbpf.particles=12", "filter.zeta_m=0.45"}));
+  EXPECT_EQ(r.pipeline.filter.zeta_m, 0.45);  // the last of two wins
+  EXPECT_NE(base.pipeline.filter.zeta_m, 0.45);
+  EXPECT_EQ(r.pipeline.perception.cluster_distance_m, 0.1);
+  EXPECT_EQ(r.sim.laser.noise_near_bound_m, 0.02);
+  EXPECT_EQ(r.slam_parameters["particles"].as<int>(), 12);
+  // Untouched modules keep the scenario's values.
+  EXPECT_EQ(r.pipeline.tracker.delta_m, base.pipeline.tracker.delta_m);
+  const YAML::Node y = RunToYaml(r);
+  EXPECT_EQ(y["parameters"]["filter"]["zeta_m"].as<double>(), 0.45);
+  ASSERT_EQ(y["set"].size(), 5u);
+  EXPECT_EQ(y["set"][0].as<std::string>(), "filter.zeta_m=0.5");
+}
+
+TEST(RunConfig, SetErrorsNameTheArgument) {
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"filter.zeta_m=wide"})); }),
+            "--set filter.zeta_m=wide: key 'parameters.filter.zeta_m': expected a number, got 'wide'");
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"tracker.delta_m=-1"})); }),
+            "--set tracker.delta_m=-1: key 'parameters.tracker.delta_m': expected a positive number, got '-1'");
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"filtr.zeta_m=0.3"})).out_dir; }).rfind("--set filtr.zeta_m=0.3: key 'parameters.filtr': unknown key", 0),
+            0u);
+  // The back end's parameters are checked by ResolveRun too, before a run folder exists.
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"rbpf.particles=x"})); }),
+            "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"graph.submaps.resolution_m=x"}, "graph")); }).rfind("--set graph.submaps.resolution_m=x: key 'parameters.graph.submaps.resolution_m'", 0),
+            0u);
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"filter"})); }), "--set filter: expected KEY.PATH=VALUE, e.g. filter.zeta_m=0.3");
+}
+
+}  // namespace
+}  // namespace mwf::run

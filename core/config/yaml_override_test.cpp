@@ -1,0 +1,77 @@
+#include "core/config/yaml_override.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/config/yaml_reader.hpp"
+
+namespace mwf::config {
+namespace {
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlOverride, SetsNewAndExistingKeysAndCreatesMappings) {
+  Document d = LoadString("filter:\n  zeta_m: 0.35\n  mode: people\nrbpf:\n", "s.yaml");
+  ApplyOverride(d.root, ParseOverride("filter.zeta_m=0.5"));
+  ApplyOverride(d.root, ParseOverride("rbpf.matcher.coarse_levels=3"));
+  ApplyOverride(d.root, ParseOverride("faults.scan_dropouts=[[1, 2.5]]"));
+  ApplyOverride(d.root, ParseOverride("follow.enabled=true"));
+  EXPECT_EQ(d.root["filter"]["zeta_m"].as<double>(), 0.5);
+  EXPECT_EQ(d.root["filter"]["mode"].as<std::string>(), "people");  // untouched sibling
+  EXPECT_EQ(d.root["rbpf"]["matcher"]["coarse_levels"].as<int>(), 3);
+  EXPECT_EQ(d.root["faults"]["scan_dropouts"][0][1].as<double>(), 2.5);
+  EXPECT_TRUE(d.root["follow"]["enabled"].as<bool>());
+  // The value read back through a MapReader, as a module would.
+  MapReader r(d.root, d.file);
+  MapReader f = r.Child("filter");
+  double zeta = 0;
+  f.Optional("zeta_m", zeta);
+  EXPECT_EQ(zeta, 0.5);
+}
+
+TEST(YamlOverride, ValueErrorsNameTheArgumentAndTheKey) {
+  Document d = LoadString("filter:\n  zeta_m: 0.35\n", "s.yaml");
+  const std::vector<Override> o = {ParseOverride("filter.zeta_m=wide")};
+  ApplyOverride(d.root, o[0], "parameters");
+  MapReader r(d.root, d.file, "parameters");
+  MapReader f = r.Child("filter");
+  double zeta = 0;
+  const std::string e = ErrorOf([&] { f.Optional("zeta_m", zeta); });
+  // No file position: the value did not come from the file.
+  EXPECT_EQ(NameOverrides(e, o, "parameters"),
+            "--set filter.zeta_m=wide: key 'parameters.filter.zeta_m': expected a number, got 'wide'");
+  // An unrelated message is left as it is.
+  EXPECT_EQ(NameOverrides("s.yaml:3:4: key 'parameters.tracker.q': expected a number", o, "parameters"),
+            "s.yaml:3:4: key 'parameters.tracker.q': expected a number");
+}
+
+TEST(YamlOverride, UnknownKeysAndSectionsAreNamed) {
+  const std::vector<Override> o = {ParseOverride("filtr.zeta_m=0.3"), ParseOverride("filter.zeta=0.3")};
+  EXPECT_EQ(NameOverrides("s.yaml:1:1: key 'parameters.filtr': unknown key", o, "parameters"),
+            "--set filtr.zeta_m=0.3: key 'parameters.filtr': unknown key");
+  EXPECT_EQ(NameOverrides("s.yaml:2:3: key 'parameters.filter.zeta': unknown key", o, "parameters"),
+            "--set filter.zeta=0.3: key 'parameters.filter.zeta': unknown key");
+}
+
+TEST(YamlOverride, MalformedArgumentsAreClearErrors) {
+  EXPECT_EQ(ErrorOf([] { ParseOverride("filter.zeta_m"); }),
+            "--set filter.zeta_m: expected KEY.PATH=VALUE, e.g. filter.zeta_m=0.3");
+  EXPECT_EQ(ErrorOf([] { ParseOverride("filter..zeta_m=1"); }),
+            "--set filter..zeta_m=1: empty key in 'filter..zeta_m'; expected KEY.PATH=VALUE, e.g. filter.zeta_m=0.3");
+  EXPECT_EQ(ErrorOf([] { ParseOverride("=1"); }), "--set =1: empty key in ''; expected KEY.PATH=VALUE, e.g. filter.zeta_m=0.3");
+  EXPECT_EQ(ErrorOf([] { ParseOverride("filter.zeta_m="); }), "--set filter.zeta_m=: no value after '='");
+  EXPECT_NE(ErrorOf([] { ParseOverride("faults.scan_dropouts=[[1, 2"); }).find("the value is not valid YAML"),
+            std::string::npos);
+  Document d = LoadString("filter:\n  zeta_m: 0.35\n", "s.yaml");
+  EXPECT_EQ(ErrorOf([&] { ApplyOverride(d.root, ParseOverride("filter.zeta_m.x=1"), "parameters"); }),
+            "--set filter.zeta_m.x=1: key 'parameters.filter.zeta_m' holds a value, not a mapping of keys");
+}
+
+}  // namespace
+}  // namespace mwf::config

@@ -19,7 +19,10 @@
 #include "bench/export/map_io.hpp"
 #include "bench/export/trajectory_io.hpp"
 #include "bench/run/timed_slam.hpp"
+#include "core/config/yaml_override.hpp"
 #include "core/config/yaml_reader.hpp"
+#include "core/filter/people_filter.hpp"
+#include "core/tracking/tracker_config.hpp"
 #include "core/perception/perception_config.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/slam/rbpf/rbpf_config.hpp"
@@ -57,14 +60,37 @@ std::unique_ptr<slam::Slam> MakeSlamBackend(const std::string& name, const SlamB
   return it->second(options);
 }
 
+config::Document BackendConfig(const SlamBackendOptions& o) {
+  config::Document d = o.config_path.empty() ? config::Document{"(defaults)", YAML::Node(YAML::NodeType::Map)}
+                                             : config::LoadFile(o.config_path);
+  if (!d.root.IsMap() && !o.overrides.empty())
+    throw config::ConfigError(d.file + ": expected a mapping of keys at the top, to apply --set to");
+  for (const config::Override& ov : o.overrides) config::ApplyOverride(d.root, ov);
+  return d;
+}
+
+void RethrowNamingOverrides(const SlamBackendOptions& o) {
+  try {
+    throw;
+  } catch (const config::ConfigError& e) {
+    throw config::ConfigError(config::NameOverrides(e.what(), o.overrides));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(config::NameOverrides(e.what(), o.overrides));
+  }
+}
+
 namespace {
 
 const SlamBackendRegistrar kRbpf("rbpf", [](const SlamBackendOptions& o) -> std::unique_ptr<slam::Slam> {
   slam::rbpf::RbpfConfig c;
-  if (!o.config_path.empty()) {
-    const config::Document d = config::LoadFile(o.config_path);
-    config::MapReader r(d.root, d.file);
-    c = slam::rbpf::LoadRbpfConfig(r, c);
+  if (!o.config_path.empty() || !o.overrides.empty()) {
+    const config::Document d = BackendConfig(o);
+    try {
+      config::MapReader r(d.root, d.file);
+      c = slam::rbpf::LoadRbpfConfig(r, c);
+    } catch (...) {
+      RethrowNamingOverrides(o);
+    }
   }
   if (o.resolution_m) c.grid.resolution_m = *o.resolution_m;
   if (o.laser_pose_on_base) c.laser_pose_on_base = *o.laser_pose_on_base;
@@ -176,9 +202,33 @@ void WriteMetrics(const std::string& path, const std::string& log, const std::st
   f << "\n}\n";
 }
 
+// The tracker and filter configuration from the `--set perception|tracker|filter.KEY=VALUE`
+// overrides (defaults otherwise; perception.model_path "" = the shipped model for the scanner).
+pipeline::PipelineConfig PipelineConfigOf(const std::vector<config::Override>& overrides) {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const config::Override& o : overrides) config::ApplyOverride(root, o);
+  pipeline::PipelineConfig pc;
+  try {
+    config::MapReader r(root, "--set");
+    config::MapReader perception = r.Child("perception");
+    pc.perception = perception::LoadPerceptionConfig(perception);
+    config::MapReader tracker = r.Child("tracker");
+    pc.tracker = tracking::LoadTrackerConfig(tracker);
+    config::MapReader filt = r.Child("filter");
+    pc.filter = filter::LoadFilterConfig(filt);
+    r.Finish();
+  } catch (const config::ConfigError& e) {
+    throw config::ConfigError(config::NameOverrides(e.what(), overrides));
+  }
+  pc.filter_enabled = true;
+  return pc;
+}
+
+// `pipeline`: the tracker and filter before the back end (--filter on), or none.
 void RunSlam(const std::string& log, const std::string& backend, const std::string& out_dir,
              const SlamBackendOptions& options, std::optional<std::uint64_t> noise_seed, const std::string& scan_topic,
-             const std::string& odom_topic, bool filter, bool stationary) {
+             const std::string& odom_topic, std::optional<pipeline::PipelineConfig> pipeline, bool stationary) {
+  const bool filter = pipeline.has_value();
   const bool is_bag = log.size() > 4 && log.substr(log.size() - 4) == ".bag";
   Input in = is_bag ? LoadBag(log, scan_topic, odom_topic, stationary) : LoadCarmen(log);
   if (in.scans.empty()) throw std::runtime_error(log + ": no laser scans");
@@ -193,10 +243,10 @@ void RunSlam(const std::string& log, const std::string& backend, const std::stri
   // With the filter, the pipeline owns the back end and feeds it the filtered scans.
   std::unique_ptr<pipeline::Pipeline> pipe;
   if (filter) {
-    pipeline::PipelineConfig pc;
-    pc.filter_enabled = true;
+    pipeline::PipelineConfig pc = *pipeline;
     pc.laser_in_base = options.laser_pose_on_base.value_or(Pose2{});
-    pc.perception.model_path = perception::DefaultModelPath(in.scans.front().angle_increment);
+    if (pc.perception.model_path.empty())
+      pc.perception.model_path = perception::DefaultModelPath(in.scans.front().angle_increment);
     pipe = std::make_unique<pipeline::Pipeline>(pc, perception::LegDetector(pc.perception), std::move(backend_slam));
   }
   slam::Slam* s = pipe ? pipe->slam() : backend_slam.get();
@@ -237,6 +287,7 @@ const Registrar kSlam("slam", [](CLI::App& app) {
     std::optional<std::uint64_t> noise_seed;
     std::string filter = "off";
     bool stationary = false;
+    std::vector<std::string> set;
   };
   auto args = std::make_shared<Args>();
   c->add_option("LOG", args->log, "CARMEN log (.log / .log.gz) or ROS bag (.bag)")->required()->check(CLI::ExistingFile);
@@ -252,6 +303,11 @@ const Registrar kSlam("slam", [](CLI::App& app) {
   c->add_option("--filter", args->filter, "people tracker + filter before SLAM: on | off")
       ->check(CLI::IsMember({"on", "off"}));
   c->add_flag("--stationary", args->stationary, "the scanner does not move: odometry is the identity pose");
+  c->add_option("--set", args->set,
+                "override a parameter, SECTION.KEY=VALUE (repeatable): SECTION is the back end (rbpf.particles=50, "
+                "over --config) or, with --filter on, perception, tracker or filter (filter.zeta_m=0.3)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   c->callback([args] {
     SlamBackendOptions o;
     o.config_path = args->config;
@@ -261,8 +317,28 @@ const Registrar kSlam("slam", [](CLI::App& app) {
     }
     if (args->laser.size() == 3) o.laser_pose_on_base = Pose2{args->laser[0], args->laser[1], args->laser[2]};
     o.seed = args->seed;
-    RunSlam(args->log, args->backend, args->out, o, args->noise_seed, args->scan_topic, args->odom_topic,
-            args->filter == "on", args->stationary);
+    // --set: the back end's section goes to its config, the others to the tracker and filter.
+    std::vector<config::Override> pipeline_overrides;
+    for (const std::string& arg : args->set) {
+      config::Override ov = config::ParseOverride(arg);
+      const std::string section = ov.keys.front();
+      if (section == args->backend && ov.keys.size() > 1) {
+        ov.keys.erase(ov.keys.begin());
+        o.overrides.push_back(std::move(ov));
+      } else if (section == "perception" || section == "tracker" || section == "filter") {
+        if (args->filter != "on")
+          throw config::ConfigError("--set " + arg + ": the people tracker and filter are off; add --filter on");
+        pipeline_overrides.push_back(std::move(ov));
+      } else {
+        throw config::ConfigError("--set " + arg + ": unknown section '" + section + "'; expected " + args->backend +
+                                  ".KEY (the back end), perception, tracker or filter");
+      }
+    }
+    std::optional<pipeline::PipelineConfig> pipeline;
+    if (args->filter == "on") pipeline = PipelineConfigOf(pipeline_overrides);
+    MakeSlamBackend(args->backend, o);  // validates the back end's configuration before the log is read
+    RunSlam(args->log, args->backend, args->out, o, args->noise_seed, args->scan_topic, args->odom_topic, pipeline,
+            args->stationary);
   });
 });
 

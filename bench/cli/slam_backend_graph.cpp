@@ -10,10 +10,14 @@ namespace {
 
 std::unique_ptr<slam::Slam> MakeGraphBackend(const SlamBackendOptions& o) {
   slam::graph::GraphSlamConfig c;
-  if (!o.config_path.empty()) {
-    const config::Document d = config::LoadFile(o.config_path);
-    config::MapReader r(d.root, d.file);
-    c = slam::graph::LoadGraphSlamConfig(r);
+  if (!o.config_path.empty() || !o.overrides.empty()) {
+    const config::Document d = BackendConfig(o);
+    try {
+      config::MapReader r(d.root, d.file);
+      c = slam::graph::LoadGraphSlamConfig(r);
+    } catch (...) {
+      RethrowNamingOverrides(o);
+    }
   }
   if (o.resolution_m) {
     // The exported map and the fine submap grids follow the requested resolution.

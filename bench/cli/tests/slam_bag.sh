@@ -2,7 +2,7 @@
 # `mwf slam` on the real stationary-scanner bag of ../shared/data (only /scan, no odometry):
 # without --stationary it must stop with an error naming the missing topic and the bag's topics;
 # with --stationary (and a temporal update, since the scanner never moves) it maps with the people
-# filter on. Exit 77 (skipped) when the bag is absent.
+# filter on; `--set` overrides reach the filter and the back end. Exit 77 (skipped) when the bag is absent.
 # Usage: slam_bag.sh MWF SHARED_DIR WORK_DIR
 set -u
 mwf=$1 bag=$2/data/leg_tracker_demo/demo_stationary_simple_environment.bag work=$3
@@ -19,4 +19,16 @@ echo "$out"
 grep -q '"processed_scans": 211' "$work/stationary/metrics.json" || { echo "FAIL: expected 211 processed scans"; exit 1; }
 grep -q '"people_started": [1-9]' "$work/stationary/metrics.json" || { echo "FAIL: no person tracked"; exit 1; }
 [ -s "$work/stationary/map.pgm" ] || { echo "FAIL: no map written"; exit 1; }
+# --set: a bad value or a section the run does not have stops before the bag is read, naming the
+# argument; over --config, a wider ζ removes more beams than the default 0.35 m.
+out=$("$mwf" slam "$bag" --stationary --filter on --config "$work/stationary.yaml" --set filter.zeta_m=wide --out "$work/bad" 2>&1) &&
+  { echo "FAIL: --set filter.zeta_m=wide ran"; exit 1; }
+echo "$out" | grep -q "set filter.zeta_m=wide: key 'filter.zeta_m': expected a number, got 'wide'" || { echo "FAIL: unclear error: $out"; exit 1; }
+out=$("$mwf" slam "$bag" --stationary --set filter.zeta_m=0.5 --out "$work/bad" 2>&1) && { echo "FAIL: --set filter.* without --filter on ran"; exit 1; }
+echo "$out" | grep -q "the people tracker and filter are off; add --filter on" || { echo "FAIL: unclear error: $out"; exit 1; }
+out=$("$mwf" slam "$bag" --stationary --filter on --config "$work/stationary.yaml" --set filter.zeta_m=0.5 --set rbpf.particles=20 \
+      --out "$work/wide" 2>&1) || { echo "FAIL: --set run: $out"; exit 1; }
+removed() { grep -o '"beams_removed": [0-9]*' "$1/metrics.json" | grep -o '[0-9]*$'; }
+[ "$(removed "$work/wide")" -gt "$(removed "$work/stationary")" ] ||
+  { echo "FAIL: zeta 0.5 removed $(removed "$work/wide") beams, not more than $(removed "$work/stationary") at 0.35"; exit 1; }
 echo "ok"

@@ -9,17 +9,11 @@ Usage: summarize.py FOLDER
 """
 import json
 import os
-import statistics
 import sys
 
+from table_format import ms
 
-def ms(values, fmt="{:.2f}"):
-    values = [v for v in values if v is not None]
-    if not values:
-        return "–"
-    if len(values) == 1:
-        return fmt.format(values[0])
-    return (fmt + " ± " + fmt).format(statistics.mean(values), statistics.stdev(values))
+
 
 
 def main(folder):

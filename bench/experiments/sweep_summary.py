@@ -11,17 +11,11 @@ Usage: sweep_summary.py FOLDER KEY
 import json
 import os
 import re
-import statistics
 import sys
 
+from table_format import ms
 
-def ms(values, fmt="{:.2f}"):
-    values = [v for v in values if v is not None]
-    if not values:
-        return "–"
-    if len(values) == 1:
-        return fmt.format(values[0])
-    return (fmt + " ± " + fmt).format(statistics.mean(values), statistics.stdev(values))
+
 
 
 def near_recall(m):

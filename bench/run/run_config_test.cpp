@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/testing/error_of.hpp"
+
 #include <functional>
 
 namespace mwf::run {
@@ -17,14 +19,7 @@ RunOptions Options(std::vector<std::string> set, const std::string& slam = "rbpf
   return o;
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using config::testing::ErrorOf;
 
 TEST(RunConfig, SetOverridesModuleParameters) {
   const ResolvedRun base = ResolveRun(Options({}));

@@ -2,19 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/testing/error_of.hpp"
+
 #include "core/config/yaml_reader.hpp"
 
 namespace mwf::config {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ErrorOf(const std::function<void()>& f) { return testing::ErrorOf<ConfigError>(f); }
 
 TEST(YamlOverride, SetsNewAndExistingKeysAndCreatesMappings) {
   Document d = LoadString("filter:\n  zeta_m: 0.35\n  mode: people\nrbpf:\n", "s.yaml");

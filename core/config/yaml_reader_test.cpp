@@ -2,17 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/testing/error_of.hpp"
+
 namespace mwf::config {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ErrorOf(const std::function<void()>& f) { return testing::ErrorOf<ConfigError>(f); }
 
 TEST(YamlReader, ReadsValuesAndKeepsDefaults) {
   const Document d = LoadString("a: 1.5\nn: 3\nname: x\nlist: [1, 2]\nsub:\n  b: true\n", "t.yaml");

@@ -94,6 +94,9 @@ void ResolveModules(ResolvedRun& r) {
 
   config::MapReader perception = params.Child("perception");
   r.pipeline.perception = perception::LoadPerceptionConfig(perception);
+  // The shipped leg model for the simulated scanner's resolution, unless one is given.
+  if (r.pipeline.perception.model_path.empty())
+    r.pipeline.perception.model_path = perception::DefaultModelPath(r.sim.laser.angle_increment_rad());
   config::MapReader tracker = params.Child("tracker");
   r.pipeline.tracker = tracking::LoadTrackerConfig(tracker);
   // The tracker's q is defined per reference period; the laser's period is the scan rate.

@@ -88,7 +88,7 @@ class ClosedLoop : public sim::SimObserver {
     in.laser_in_base = run_.pipeline.laser_in_base;
     const follow::FollowerOutput out = follower_.Update(in);
     sim_.Command(out.command);
-    pipe_.SetExpectedPerson(follower_.selector().ReacquireRegion(now_s));
+    pipe_.SetExpectedPerson(follower_.selector().ExpectedRegion(now_s, odom.pose));
     if (last_truth_) metrics_.OnFollow(now_s, out, last_result_.used ? &last_result_ : nullptr, *last_truth_);
   }
 

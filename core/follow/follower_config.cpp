@@ -60,6 +60,9 @@ void LoadFollowerConfig(config::MapReader& r, FollowerConfig& c) {
   }
   t.Optional("max_select_range", c.target.max_select_range_m);
   t.Expect(c.target.max_select_range_m > 0, "max_select_range", "a positive distance in metres");
+  t.Optional("start_standing", c.target.start_standing);
+  t.Optional("start_standing_after", c.target.start_standing_after_s);
+  t.Expect(c.target.start_standing_after_s >= 0, "start_standing_after", "a non-negative time in seconds");
   t.Optional("select_settle", c.target.select_settle_s);
   t.Expect(c.target.select_settle_s >= 0, "select_settle", "a non-negative time in seconds");
   t.Optional("reacquire_gate", c.target.reacquire_gate_m);

@@ -96,6 +96,12 @@ TEST(FollowerConfig, LoadsAndValidates) {
   EXPECT_EQ(c.follow_distance_m, 1.5);
   EXPECT_EQ(c.linear.kp, 0.5);
   EXPECT_EQ(c.target.mode, SelectionMode::kClosest);
+  EXPECT_TRUE(c.target.start_standing);
+  const auto off = config::LoadString("target: {start_standing: false}\n", "o.yaml");
+  config::MapReader ro(off.root, off.file);
+  FollowerConfig co;
+  LoadFollowerConfig(ro, co);
+  EXPECT_FALSE(co.target.start_standing);
   const auto bad = config::LoadString("target: {selection: nearest}\n", "b.yaml");
   config::MapReader rb(bad.root, bad.file);
   FollowerConfig cb;

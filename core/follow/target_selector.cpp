@@ -58,9 +58,28 @@ std::optional<ExpectedPersonRegion> TargetSelector::ReacquireRegion(double now_s
   return ExpectedPersonRegion{last_pos_, to, gate, c_.reach_half_angle_rad};
 }
 
+std::optional<ExpectedPersonRegion> TargetSelector::StartRegion(double now_s, const Pose2& robot) const {
+  if (state_ != TargetState::kNone || !c_.start_standing || !first_update_s_ ||
+      now_s - *first_update_s_ < c_.start_standing_after_s)
+    return std::nullopt;
+  if (c_.mode == SelectionMode::kGivenPosition)
+    return ExpectedPersonRegion{c_.given_position, c_.given_position, c_.given_radius_m, 0.0};
+  const Eigen::Vector2d at = robot.Translation();
+  if (c_.mode == SelectionMode::kClosest) return ExpectedPersonRegion{at, at, c_.max_select_range_m, 0.0};
+  // The wedge ±front_half_angle_rad out to max_select_range_m (ExpectedPersonRegion::Contains: the
+  // angle test from `from`, to the length of the segment); no extra radius round the axis.
+  const Eigen::Vector2d ahead(std::cos(robot.theta), std::sin(robot.theta));
+  return ExpectedPersonRegion{at, at + c_.max_select_range_m * ahead, 0.0, c_.front_half_angle_rad};
+}
+
+std::optional<ExpectedPersonRegion> TargetSelector::ExpectedRegion(double now_s, const Pose2& robot) const {
+  return state_ == TargetState::kLost ? ReacquireRegion(now_s) : StartRegion(now_s, robot);
+}
+
 std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& robot_in_odom,
                                                   const std::vector<PersonTrack>& people) {
   event_.clear();
+  if (!first_update_s_) first_update_s_ = now_s;
   std::ostringstream ev;
   // First-seen times of the current tracks (ids never come back, so gone ones are forgotten).
   for (auto it = first_seen_.begin(); it != first_seen_.end();)

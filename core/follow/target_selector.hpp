@@ -30,6 +30,11 @@ struct TargetSelectorConfig {
   double front_half_angle_rad = 1.0472;  // 60°: "in front" for kClosestInFront
   Eigen::Vector2d given_position = Eigen::Vector2d::Zero();  // kGivenPosition, odometry frame
   double given_radius_m = 1.0;           // kGivenPosition: accept the closest person within this
+  bool start_standing = true;            // before a target is chosen, the tracker may start a person
+                                         // standing in the selection zone without walking δ (StartRegion):
+                                         // a user stands in front of the robot to be followed...
+  double start_standing_after_s = 2.0;   // ...from this long after the selector's first update on, so
+                                         // that people who set off walking are chosen by δ as before
   double select_settle_s = 1.0;          // for this long after the first choice, a person confirmed
                                          // since then who is closer (by the mode's measure) is chosen
                                          // instead: people who set off together are confirmed a few
@@ -82,6 +87,14 @@ class TargetSelector {
   // at the loss (when known) for reach_speed_mps × the time lost (at most the horizon), radius =
   // the gate, widened to a wedge of ±reach_half_angle_rad. The tracker may start a standing person there.
   std::optional<ExpectedPersonRegion> ReacquireRegion(double now_s) const;
+  // Before a target is chosen (kNone, start_standing, start_standing_after_s since the first
+  // Update): the zone SelectInitial picks from, as a region (the front wedge up to
+  // max_select_range_m for kClosestInFront, the disc of that radius for kClosest, the
+  // given_radius_m disc for kGivenPosition); else nullopt.
+  std::optional<ExpectedPersonRegion> StartRegion(double now_s, const Pose2& robot_in_odom) const;
+  // Where the tracker may start a standing person now: ReacquireRegion while lost, StartRegion
+  // before a target is chosen, nothing while tracking.
+  std::optional<ExpectedPersonRegion> ExpectedRegion(double now_s, const Pose2& robot_in_odom) const;
   double LostForS(double now_s) const { return state_ == TargetState::kLost ? now_s - last_seen_s_ : 0.0; }
   int reacquisitions() const { return reacquisitions_; }
   // Human-readable description of the last state change ("" when none this step).
@@ -102,6 +115,7 @@ class TargetSelector {
   Eigen::Vector2d heading_ = Eigen::Vector2d::Zero();        // unit heading at the loss, zero if unknown
   double last_seen_s_ = 0.0;
   double selected_s_ = 0.0;  // time of the first choice
+  std::optional<double> first_update_s_;
   int reacquisitions_ = 0;
   std::string event_;
   struct FirstSeen {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mwf::follow {
 namespace {
 
@@ -155,6 +157,47 @@ TEST(TargetSelector, TargetThatStoppedOutOfSightIsInsideThePredictedPath) {
   EXPECT_FALSE(s.Update(3.9, Pose2{}, {P(4, 3.2, 0.1)}));  // standing: taken once 1 s old
   EXPECT_EQ(s.Update(4.6, Pose2{}, {P(4, 3.2, 0.1)})->id, 4u);
   EXPECT_FALSE(s.ReacquireRegion(4.7));  // tracking again: no region
+}
+
+TEST(TargetSelector, BeforeAChoiceTheSelectionZoneIsTheStartRegion) {
+  // Robot at (1, 1) facing +y: the front wedge of ±60° out to 4 m.
+  TargetSelector s;
+  const Pose2 robot{1.0, 1.0, M_PI / 2};
+  EXPECT_FALSE(s.ExpectedRegion(0.0, robot));  // no update yet
+  EXPECT_FALSE(s.Update(0.0, robot, {}));
+  EXPECT_FALSE(s.ExpectedRegion(1.9, robot));  // people who walk off are chosen by δ first
+  const auto region = s.ExpectedRegion(2.0, robot);
+  ASSERT_TRUE(region);
+  EXPECT_TRUE(region->Contains({1.0, 3.0}));    // 2 m ahead
+  EXPECT_TRUE(region->Contains({2.5, 2.0}));    // 56° off the heading, 1.8 m away
+  EXPECT_FALSE(region->Contains({2.5, 1.5}));   // 72° off
+  EXPECT_FALSE(region->Contains({1.0, -1.0}));  // behind
+  EXPECT_FALSE(region->Contains({1.0, 5.5}));   // beyond max_select_range_m
+  // Once a target is chosen there is none; when it is lost, the re-acquisition region instead.
+  s.Update(2.5, robot, {P(1, 1.0, 3.0)});
+  EXPECT_FALSE(s.ExpectedRegion(2.6, robot));
+  s.Update(2.7, robot, {});
+  ASSERT_TRUE(s.ExpectedRegion(3.0, robot));
+  EXPECT_EQ(s.ExpectedRegion(3.0, robot)->from, s.ReacquireRegion(3.0)->from);
+  // Other selection modes, and switched off.
+  TargetSelectorConfig c;
+  c.mode = SelectionMode::kGivenPosition;
+  c.given_position = {5.0, 0.0};
+  c.start_standing_after_s = 0.0;
+  TargetSelector g(c);
+  g.Update(0.0, robot, {});
+  const auto given = g.StartRegion(0.0, robot);
+  ASSERT_TRUE(given);
+  EXPECT_TRUE(given->Contains({5.5, 0.5}));
+  EXPECT_FALSE(given->Contains({1.0, 3.0}));
+  c.mode = SelectionMode::kClosest;
+  TargetSelector any(c);
+  any.Update(0.0, robot, {});
+  EXPECT_TRUE(any.StartRegion(0.0, robot)->Contains({1.0, -1.0}));  // behind is fine here
+  c.start_standing = false;
+  TargetSelector off(c);
+  off.Update(0.0, robot, {});
+  EXPECT_FALSE(off.ExpectedRegion(5.0, robot));
 }
 
 TEST(TargetSelector, AfterTimeoutTheGateStopsGrowing) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <limits>
 
 #include "core/perception/leg_training.hpp"
@@ -125,6 +127,16 @@ TEST(LegDetectorTest, MissingModelFileIsAClearError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/legs.yml"), std::string::npos);
   }
+}
+
+TEST(PerceptionConfigTest, DefaultModelFollowsTheScannerResolution) {
+  const double deg = M_PI / 180.0;
+  EXPECT_EQ(DefaultModelPath(), ModelDirectory() + "/legs_combined.yml.gz");
+  EXPECT_EQ(DefaultModelPath(0.25 * deg), ModelDirectory() + "/legs_combined.yml.gz");
+  EXPECT_EQ(DefaultModelPath(-0.25 * deg), ModelDirectory() + "/legs_combined.yml.gz");  // reversed scans
+  EXPECT_EQ(DefaultModelPath(0.352 * deg), ModelDirectory() + "/legs_real.yml.gz");
+  EXPECT_EQ(DefaultModelPath(0.5 * deg), ModelDirectory() + "/legs_sim.yml.gz");
+  EXPECT_EQ(DefaultModelPath(1.0 * deg), ModelDirectory() + "/legs_sim.yml.gz");
 }
 
 TEST(PerceptionConfigTest, LoadsAndValidates) {

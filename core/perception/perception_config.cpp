@@ -37,7 +37,9 @@ std::string ModelDirectory() { return MWF_PERCEPTION_MODEL_DIR; }
 
 std::string DefaultModelPath(double angle_increment_rad) {
   const double deg = std::abs(angle_increment_rad) * 180.0 / M_PI;
-  return ModelDirectory() + (deg <= 0.3 ? "/legs_combined.yml.gz" : "/legs_real.yml.gz");
+  if (deg <= 0.3) return ModelDirectory() + "/legs_combined.yml.gz";
+  if (deg <= 0.45) return ModelDirectory() + "/legs_real.yml.gz";
+  return ModelDirectory() + "/legs_sim.yml.gz";
 }
 
 }  // namespace mwf::perception

@@ -36,7 +36,10 @@ PerceptionConfig LoadPerceptionConfig(config::MapReader& reader);
 std::string ModelDirectory();
 // The shipped model best suited to a scanner of this angular resolution (rad/beam): ≤ 0.3°/beam
 // (UTM-30LX at 0.25°, simulated or real) → models/legs_combined.yml.gz (simulation + real data);
-// coarser (leg_tracker's 0.33–0.35° scanners) → models/legs_real.yml.gz (real data only).
+// ≤ 0.45° (leg_tracker's 0.33–0.35° scanners) → models/legs_real.yml.gz (real data only); coarser
+// → models/legs_sim.yml.gz, the one that still finds legs of 2–4 beams: in simulated corridor runs
+// at 0.5–1.5°/beam its filter recall is 0.97–0.98, while the other two find no one from 1°/beam
+// on (models/README.md).
 std::string DefaultModelPath(double angle_increment_rad = 0.25 * 3.14159265358979323846 / 180.0);
 
 }  // namespace mwf::perception

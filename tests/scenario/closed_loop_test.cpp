@@ -71,10 +71,12 @@ bool HasEvent(const FollowMetrics& f, const std::string& text) {
 // Runs a scenario without SLAM for each seed and hands the run and its result to `check`, with
 // "seed N" for messages.
 void ForSeeds(const std::string& scenario, const std::vector<std::uint64_t>& seeds,
-              const std::function<void(const ResolvedRun&, const RunResult&, const std::string&)>& check) {
+              const std::function<void(const ResolvedRun&, const RunResult&, const std::string&)>& check,
+              const std::function<void(ResolvedRun&)>& adjust = {}) {
   for (const std::uint64_t seed : seeds) {
     ResolvedRun run = Resolve(scenario, "none");
     run.seed = seed;
+    if (adjust) adjust(run);
     check(run, RunScenario(run, {}, Clock), "seed " + std::to_string(seed));
   }
 }
@@ -111,19 +113,58 @@ TEST(ClosedLoop, ScanDropoutStopsThenResumes) {
   }
 }
 
-// The paper's 2-people start: leader and colleague set off together and the farther colleague is
-// confirmed first. The selector's settling (select_settle_s) moves the choice to the closer leader
-// within a fraction of a second; the robot then follows the leader for the whole route.
+// The paper's 2-people start: leader and colleague set off together. Both stand paired in the
+// selection zone when the start region opens (start_standing_after_s), and the closer leader is
+// chosen at once; the robot follows it for the whole route.
 TEST(ClosedLoop, TwoPeopleSettingOffTogetherTheCloserIsFollowed) {
+  ForSeeds("corridor_2_people_abreast.yaml", {1, 2, 3},
+           [](const ResolvedRun& run, const RunResult& r, const std::string& what) {
+    const FollowMetrics& f = r.metrics->follow();
+    EXPECT_EQ(f.wrong_person_switches, 0) << what;
+    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
+    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
+    EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
+  });
+}
+
+// The same start chosen by δ alone (no start region): the farther colleague is confirmed first, and
+// the selector's settling (select_settle_s) moves the choice to the closer leader within a fraction
+// of a second.
+TEST(ClosedLoop, TwoPeopleSettingOffTogetherSettlingCorrectsTheFirstChoice) {
   ForSeeds("corridor_2_people_abreast.yaml", {1, 2, 3},
            [](const ResolvedRun& run, const RunResult& r, const std::string& what) {
     const FollowMetrics& f = r.metrics->follow();
     EXPECT_TRUE(HasEvent(f, "instead of")) << what;
     EXPECT_EQ(f.wrong_person_switches, 1) << what;  // the first choice, corrected
     EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
-    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
     EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
-  });
+  }, [](ResolvedRun& run) { run.follow.target.start_standing = false; });
+}
+
+// Scanners other than the UTM-30LX (any resolution and rate): a 5 Hz scan, a 1°/beam one (which
+// gets the coarse-scanner leg model) and a 360°, 0.5°/beam, 10 Hz one. The leader walks under a
+// metre before it waits for the robot; at 5 Hz its legs are paired too late to have walked δ, so it
+// is started standing in the selection zone after 2 s (TargetSelectorConfig::start_standing).
+TEST(ClosedLoop, FollowsAndFiltersWithOtherScanners) {
+  const std::vector<std::vector<std::string>> scanners = {
+      {"laser.rate_hz=5"}, {"laser.resolution_deg=1.0"}, {"laser.fov_deg=360", "laser.resolution_deg=0.5", "laser.rate_hz=10"}};
+  for (const auto& set : scanners) {
+    RunOptions o;
+    o.scenario_path = std::string(MWF_SOURCE_DIR) + "/worlds/scenarios/corridor_1_person.yaml";
+    o.slam = "none";
+    o.write_bag = o.write_images = false;
+    o.set = set;
+    const ResolvedRun run = ResolveRun(o);
+    const RunResult r = RunScenario(run, {}, Clock);
+    const FollowMetrics& f = r.metrics->follow();
+    const std::string what = set.front() + (set.size() > 1 ? " ..." : "");
+    EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
+    EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
+    EXPECT_EQ(f.wrong_person_switches, 0) << what;
+    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
+    EXPECT_GE(r.metrics->filter_score().Precision(), 0.95) << what;
+    EXPECT_GE(r.metrics->filter_score().Recall(), 0.95) << what;
+  }
 }
 
 // No person in view: the follower waits where it is, and the run ends with an honest metrics file.

@@ -329,6 +329,9 @@ const Registrar kSlam("slam", [](CLI::App& app) {
         if (args->filter != "on")
           throw config::ConfigError("--set " + arg + ": the people tracker and filter are off; add --filter on");
         pipeline_overrides.push_back(std::move(ov));
+      } else if (ov.keys.size() == 1) {
+        throw config::ConfigError("--set " + arg + ": expected SECTION.KEY=VALUE, e.g. " + args->backend +
+                                  ".particles=50 or filter.zeta_m=0.3");
       } else {
         throw config::ConfigError("--set " + arg + ": unknown section '" + section + "'; expected " + args->backend +
                                   ".KEY (the back end), perception, tracker or filter");

@@ -69,28 +69,16 @@ config::Document BackendConfig(const SlamBackendOptions& o) {
   return d;
 }
 
-void RethrowNamingOverrides(const SlamBackendOptions& o) {
-  try {
-    throw;
-  } catch (const config::ConfigError& e) {
-    throw config::ConfigError(config::NameOverrides(e.what(), o.overrides));
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(config::NameOverrides(e.what(), o.overrides));
-  }
-}
-
 namespace {
 
 const SlamBackendRegistrar kRbpf("rbpf", [](const SlamBackendOptions& o) -> std::unique_ptr<slam::Slam> {
   slam::rbpf::RbpfConfig c;
   if (!o.config_path.empty() || !o.overrides.empty()) {
     const config::Document d = BackendConfig(o);
-    try {
+    config::WithOverrideNames(o.overrides, "", [&] {
       config::MapReader r(d.root, d.file);
       c = slam::rbpf::LoadRbpfConfig(r, c);
-    } catch (...) {
-      RethrowNamingOverrides(o);
-    }
+    });
   }
   if (o.resolution_m) c.grid.resolution_m = *o.resolution_m;
   if (o.laser_pose_on_base) c.laser_pose_on_base = *o.laser_pose_on_base;
@@ -208,7 +196,7 @@ pipeline::PipelineConfig PipelineConfigOf(const std::vector<config::Override>& o
   YAML::Node root(YAML::NodeType::Map);
   for (const config::Override& o : overrides) config::ApplyOverride(root, o);
   pipeline::PipelineConfig pc;
-  try {
+  config::WithOverrideNames(overrides, "", [&] {
     config::MapReader r(root, "--set");
     config::MapReader perception = r.Child("perception");
     pc.perception = perception::LoadPerceptionConfig(perception);
@@ -217,9 +205,7 @@ pipeline::PipelineConfig PipelineConfigOf(const std::vector<config::Override>& o
     config::MapReader filt = r.Child("filter");
     pc.filter = filter::LoadFilterConfig(filt);
     r.Finish();
-  } catch (const config::ConfigError& e) {
-    throw config::ConfigError(config::NameOverrides(e.what(), overrides));
-  }
+  });
   pc.filter_enabled = true;
   return pc;
 }

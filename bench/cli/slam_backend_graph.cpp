@@ -12,12 +12,10 @@ std::unique_ptr<slam::Slam> MakeGraphBackend(const SlamBackendOptions& o) {
   slam::graph::GraphSlamConfig c;
   if (!o.config_path.empty() || !o.overrides.empty()) {
     const config::Document d = BackendConfig(o);
-    try {
+    config::WithOverrideNames(o.overrides, "", [&] {
       config::MapReader r(d.root, d.file);
       c = slam::graph::LoadGraphSlamConfig(r);
-    } catch (...) {
-      RethrowNamingOverrides(o);
-    }
+    });
   }
   if (o.resolution_m) {
     // The exported map and the fine submap grids follow the requested resolution.

@@ -29,10 +29,9 @@ struct SlamBackendOptions {
 };
 
 // The back end's configuration document: config_path's (or an empty mapping) with the overrides
-// applied. Call RethrowNamingOverrides in a catch block around its loader so a message about an
+// applied. Load it inside config::WithOverrideNames(options.overrides, "", …) so a message about an
 // overridden key names the `--set` argument.
 config::Document BackendConfig(const SlamBackendOptions& options);
-[[noreturn]] void RethrowNamingOverrides(const SlamBackendOptions& options);
 
 using SlamBackendFactory = std::function<std::unique_ptr<slam::Slam>(const SlamBackendOptions&)>;
 

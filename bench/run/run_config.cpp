@@ -60,25 +60,13 @@ ResolvedRun ResolveRun(const RunOptions& options) {
     config::ApplyOverride(r.scenario.parameters, r.overrides.back(), "parameters");
   }
   r.seed = options.seed.value_or(r.scenario.seed);
-  NamingOverrides(r.overrides, [&] { ResolveModules(r); });
+  config::WithOverrideNames(r.overrides, "parameters", [&] { ResolveModules(r); });
   r.follow_enabled = options.drive == Drive::kFollow || (options.drive == Drive::kAuto && HasLeader(r.scenario));
   if (options.drive == Drive::kFollow && !HasLeader(r.scenario))
     throw std::invalid_argument(r.scenario.file + ": --drive follow needs a person with role leader");
   r.out_dir = options.out_dir.empty() ? DefaultOutDir(r) : options.out_dir;
   MakeRunSlam(r);  // validates the back end's parameters now, before a run folder is made (maps start empty)
   return r;
-}
-
-void NamingOverrides(const std::vector<config::Override>& overrides, const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const config::ConfigError& e) {
-    if (overrides.empty()) throw;
-    throw config::ConfigError(config::NameOverrides(e.what(), overrides, "parameters"));
-  } catch (const std::invalid_argument& e) {
-    if (overrides.empty()) throw;
-    throw std::invalid_argument(config::NameOverrides(e.what(), overrides, "parameters"));
-  }
 }
 
 namespace {

@@ -5,7 +5,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,10 +66,6 @@ struct ResolvedRun {
 // perception, tracker, filter, follow, rbpf, graph, faults; any other key is an error naming it (and
 // the `--set` argument when it came from one).
 ResolvedRun ResolveRun(const RunOptions& options);
-
-// Runs f(); a ConfigError or std::invalid_argument it throws about a key that an override set is
-// rethrown naming the `--set` argument (config::NameOverrides).
-void NamingOverrides(const std::vector<config::Override>& overrides, const std::function<void()>& f);
 
 // The resolved run as YAML (run.yaml): options, seed, scenario file, simulator configuration and
 // the parameter overrides (those of `--set` included, and listed as `set:`) — enough to rerun it exactly.

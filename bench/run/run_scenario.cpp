@@ -17,7 +17,7 @@ std::unique_ptr<slam::Slam> MakeSlamOf(const ResolvedRun& run);
 
 std::unique_ptr<slam::Slam> MakeRunSlam(const ResolvedRun& run) {
   std::unique_ptr<slam::Slam> slam;
-  NamingOverrides(run.overrides, [&] { slam = MakeSlamOf(run); });
+  config::WithOverrideNames(run.overrides, "parameters", [&] { slam = MakeSlamOf(run); });
   return slam;
 }
 

@@ -1,5 +1,7 @@
 #include "core/config/yaml_override.hpp"
 
+#include <stdexcept>
+
 #include "core/config/yaml_reader.hpp"
 
 namespace mwf::config {
@@ -92,6 +94,19 @@ std::string NameOverrides(const std::string& message, const std::vector<Override
     if (named) return "--set " + o.arg + ": " + message.substr(message.find("key '"));
   }
   return message;
+}
+
+void WithOverrideNames(const std::vector<Override>& overrides, const std::string& root_path,
+                       const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    if (overrides.empty()) throw;
+    throw ConfigError(NameOverrides(e.what(), overrides, root_path));
+  } catch (const std::invalid_argument& e) {
+    if (overrides.empty()) throw;
+    throw std::invalid_argument(NameOverrides(e.what(), overrides, root_path));
+  }
 }
 
 }  // namespace mwf::config

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,10 @@ void ApplyOverride(YAML::Node& root, const Override& o, const std::string& root_
 // came from the command line); any other message unchanged.
 std::string NameOverrides(const std::string& message, const std::vector<Override>& overrides,
                           const std::string& root_path = "");
+// Runs f(), which reads configuration the overrides went into; a ConfigError or
+// std::invalid_argument it throws is rethrown as the same type with NameOverrides' message (as it
+// is when there are no overrides).
+void WithOverrideNames(const std::vector<Override>& overrides, const std::string& root_path,
+                       const std::function<void()>& f);
 
 }  // namespace mwf::config

@@ -54,6 +54,27 @@ TEST(YamlOverride, UnknownKeysAndSectionsAreNamed) {
             "--set filter.zeta=0.3: key 'parameters.filter.zeta': unknown key");
 }
 
+TEST(YamlOverride, WithOverrideNamesKeepsTheExceptionTypeAndRenamesTheMessage) {
+  const std::vector<Override> o = {ParseOverride("rbpf.particles=x")};
+  const std::vector<Override> keys_only = {ParseOverride("particles=x")};
+  EXPECT_EQ(ErrorOf([&] {
+              WithOverrideNames(o, "parameters", [] { throw ConfigError("s.yaml:1:1: key 'parameters.rbpf.particles': bad"); });
+            }),
+            "--set rbpf.particles=x: key 'parameters.rbpf.particles': bad");
+  try {
+    WithOverrideNames(keys_only, "", [] { throw std::invalid_argument("c.yaml: key 'particles': must be > 0"); });
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "--set particles=x: key 'particles': must be > 0");
+  }
+  // Without overrides, or about another key, the message stays as it was.
+  EXPECT_EQ(ErrorOf([] { WithOverrideNames({}, "", [] { throw ConfigError("c.yaml:2:3: key 'particles': bad"); }); }),
+            "c.yaml:2:3: key 'particles': bad");
+  EXPECT_EQ(ErrorOf([&] { WithOverrideNames(o, "parameters", [] { throw ConfigError("s.yaml:2:3: key 'parameters.tracker.q': bad"); }); }),
+            "s.yaml:2:3: key 'parameters.tracker.q': bad");
+  EXPECT_NO_THROW(WithOverrideNames(o, "parameters", [] {}));
+}
+
 TEST(YamlOverride, MalformedArgumentsAreClearErrors) {
   EXPECT_EQ(ErrorOf([] { ParseOverride("filter.zeta_m"); }),
             "--set filter.zeta_m: expected KEY.PATH=VALUE, e.g. filter.zeta_m=0.3");

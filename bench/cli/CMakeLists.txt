@@ -17,3 +17,9 @@ add_test(NAME cli.SweepOfZeta
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/sweep.sh $<TARGET_FILE:mwf> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep)
 set_tests_properties(cli.SweepOfZeta PROPERTIES LABELS scenario)
+
+# `mwf sim --set` (simulation only, no data needed).
+add_test(NAME cli.SimWithSet
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim_set.sh $<TARGET_FILE:mwf> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_set)
+set_tests_properties(cli.SimWithSet PROPERTIES LABELS scenario)

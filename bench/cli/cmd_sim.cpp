@@ -13,8 +13,11 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "bench/cli/command.hpp"
+#include "core/config/yaml_override.hpp"
+#include "core/config/yaml_reader.hpp"
 #include "sim/engine/output_hash.hpp"
 #include "sim/engine/scripted_driver.hpp"
 #include "sim/engine/simulation.hpp"
@@ -32,7 +35,25 @@ struct SimOptions {
   std::string scenario;
   std::optional<std::uint64_t> seed;
   std::string out;
+  std::vector<std::string> set;  // --set overrides of the simulator's parameter sections
 };
+
+// The simulator's configuration from the scenario with the `--set` overrides applied; only the
+// simulator's own sections may be set here (the rest would be ignored, silently).
+sim::SimConfig SimConfigWithOverrides(scenario::Scenario& sc, const std::vector<std::string>& set) {
+  std::vector<config::Override> overrides;
+  for (const std::string& arg : set) {
+    overrides.push_back(config::ParseOverride(arg));
+    const std::string& section = overrides.back().keys.front();
+    if (section != "sim" && section != "robot" && section != "laser" && section != "odometry" && section != "driver")
+      throw config::ConfigError("--set " + arg + ": mwf sim reads only the simulator's sections (sim, robot, laser, "
+                                "odometry, driver); '" + section + "' is for mwf run");
+    config::ApplyOverride(sc.parameters, overrides.back(), "parameters");
+  }
+  sim::SimConfig c;
+  config::WithOverrideNames(overrides, "parameters", [&] { c = sim::SimConfigFor(sc); });
+  return c;
+}
 
 YAML::Node RunYaml(const scenario::Scenario& sc, const sim::SimConfig& config, std::uint64_t seed,
                    const sim::Simulation& sim, const sim::OutputHash& hash, const sim::ScriptedDriver& driver) {
@@ -67,8 +88,8 @@ YAML::Node RunYaml(const scenario::Scenario& sc, const sim::SimConfig& config, s
 }
 
 void RunSim(const SimOptions& opt) {
-  const scenario::Scenario sc = scenario::LoadScenario(opt.scenario);
-  const sim::SimConfig config = sim::SimConfigFor(sc);
+  scenario::Scenario sc = scenario::LoadScenario(opt.scenario);
+  const sim::SimConfig config = SimConfigWithOverrides(sc, opt.set);
   const std::uint64_t seed = opt.seed.value_or(sc.seed);
   const fs::path out = opt.out.empty() ? fs::path("out") / sc.name / ("seed-" + std::to_string(seed)) : fs::path(opt.out);
   const fs::path final_dir = fs::absolute(out).lexically_normal();
@@ -121,6 +142,11 @@ const Registrar kSim("sim", [](CLI::App& app) {
   c->add_option("scenario", opt->scenario, "Scenario file (worlds/scenarios/*.yaml)")->required();
   c->add_option("--seed", opt->seed, "Random seed (default: the scenario's seed)");
   c->add_option("--out", opt->out, "Run folder to write (default: out/<scenario>/seed-<seed>)");
+  c->add_option("--set", opt->set,
+                "Override a simulator parameter, SECTION.KEY=VALUE (repeatable; sections sim, robot, laser, "
+                "odometry, driver), e.g. --set laser.resolution_deg=1.0 --set laser.rate_hz=10")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   c->callback([opt] { RunSim(*opt); });
 });
 

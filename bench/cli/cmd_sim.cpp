@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -45,7 +46,8 @@ sim::SimConfig SimConfigWithOverrides(scenario::Scenario& sc, const std::vector<
   for (const std::string& arg : set) {
     overrides.push_back(config::ParseOverride(arg));
     const std::string& section = overrides.back().keys.front();
-    if (section != "sim" && section != "robot" && section != "laser" && section != "odometry" && section != "driver")
+    if (std::find(sim::kSimParameterSections.begin(), sim::kSimParameterSections.end(), section) ==
+        sim::kSimParameterSections.end())
       throw config::ConfigError("--set " + arg + ": mwf sim reads only the simulator's sections (sim, robot, laser, "
                                 "odometry, driver); '" + section + "' is for mwf run");
     config::ApplyOverride(sc.parameters, overrides.back(), "parameters");

@@ -78,7 +78,7 @@ void ResolveModules(ResolvedRun& r) {
 
   const std::string& file = r.scenario.parameters_file.empty() ? r.scenario.file : r.scenario.parameters_file;
   config::MapReader params(r.scenario.parameters, file, "parameters");
-  for (const char* k : {"sim", "robot", "laser", "odometry", "driver"}) params.Node(k, false);  // read by LoadSimConfig
+  for (const char* k : sim::kSimParameterSections) params.Node(k, false);  // read by LoadSimConfig
 
   config::MapReader perception = params.Child("perception");
   r.pipeline.perception = perception::LoadPerceptionConfig(perception);

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <string>
 
 #include "sim/robot/robot_config.hpp"
@@ -35,6 +36,9 @@ struct SimConfig {
 
   double step_s() const { return 1.0 / physics_rate_hz; }
 };
+
+// The sections of a scenario's `parameters` that LoadSimConfig reads.
+inline constexpr std::array<const char*, 5> kSimParameterSections = {"sim", "robot", "laser", "odometry", "driver"};
 
 // Reads `parameters` (a mapping or null) from file `file` over `base`; keys of other modules are
 // left alone. Validates that laser and odometry rates divide the physics rate.

@@ -7,6 +7,7 @@
 
 #include "bench/slam_bench/carmen_run.hpp"
 #include "core/slam/rbpf/rbpf_slam.hpp"
+#include "core/slam/rbpf/relocalization.hpp"
 #include "core/slam/rbpf/sim_room_testing.hpp"
 
 namespace {
@@ -139,6 +140,28 @@ void BM_MatcherScore(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(b.points.size()));
 }
 BENCHMARK(BM_MatcherScore)->Args({1, 1})->Args({1, 0})->Args({2, 1});
+
+// The search after an odometry jump (relocalization.hpp): a 1081-beam scan against the room map at
+// 0.02 m, over ±1.5 m (3 jump sigmas) and every heading, from a guess 0.9 m and 1.4 rad off.
+void BM_Relocalize(benchmark::State& state) {
+  const auto room = rbpf::testing::AsymmetricRoom();
+  grid::GridConfig g;
+  grid::LogOddsGrid map(g);
+  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}})
+    rbpf::testing::InsertScan(map, rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0), p);
+  const Pose2 truth{4.0, 3.8, 0.4};
+  const rbpf::MatchBeams b =
+      rbpf::testing::BeamsOf(rbpf::testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0));
+  const rbpf::ScanMatcher m{rbpf::MatcherConfig{}};
+  rbpf::RelocalizationWindow w;
+  w.half_xy_m = 1.5;
+  w.half_theta_rad = M_PI;
+  rbpf::RelocalizationResult r;
+  for (auto _ : state) r = rbpf::Relocalize(m, map, Pose2{truth.x + 0.7, truth.y - 0.55, truth.theta - 1.4}, b, w);
+  state.counters["grid_evaluations"] = r.grid_evaluations;
+  state.counters["error_mm"] = 1000.0 * std::hypot(r.laser_pose.x - truth.x, r.laser_pose.y - truth.y);
+}
+BENCHMARK(BM_Relocalize)->Unit(benchmark::kMillisecond);
 
 // Map insertion of one 1081-beam scan at 0.02 m (Bresenham rays and end points), into one grid
 // (argument 1, cache-warm) or round-robin into 30 separate grids (argument 30, as 30 particles).

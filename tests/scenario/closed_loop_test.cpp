@@ -252,6 +252,33 @@ TEST(ClosedLoop, RingCorridorLoopClosesUnderLargeOdometryDrift) {
   EXPECT_GT(StatValue(r.pipeline->slam()->Stats(), "loop_closures_accepted"), 0.0);
 }
 
+// Degenerate corridor (worlds/plain_corridor.yaml): along most of the 64 m drive the scanner sees
+// neither end, so only odometry constrains the pose along the corridor. The rbpf must not drift back
+// along it (with OctoMap's stronger miss update it ended 0.72 m short, ATE 0.31 m, against
+// dead reckoning's 0.066 m): its end point stays within 0.25 m of the truth and its ATE within
+// 0.05 m of dead reckoning's.
+TEST(ClosedLoop, FeaturelessCorridorIsNotShortened) {
+  const ResolvedRun run = Resolve("plain_corridor_no_people.yaml");
+  const RunResult r = RunScenario(run, {}, Clock);
+  ASSERT_TRUE(r.route_completed) << r.termination;
+  const auto est = r.pipeline->slam()->Trajectory();
+  ASSERT_FALSE(est.empty());
+  ASSERT_FALSE(r.truth_in_map.empty());
+  const slam::StampedPose& end = est.back();
+  const slam::StampedPose* truth = &r.truth_in_map.front();
+  for (const slam::StampedPose& t : r.truth_in_map)
+    if (std::abs(t.stamp_s - end.stamp_s) < std::abs(truth->stamp_s - end.stamp_s)) truth = &t;
+  EXPECT_GT(truth->pose.x, 60.0);
+  EXPECT_LT(std::hypot(end.pose.x - truth->pose.x, end.pose.y - truth->pose.y), 0.25);
+  eval::TrajectoryErrorConfig tc;
+  tc.max_dt_s = 1e-3;
+  const double odom_ate = eval::ComputeTrajectoryError(r.truth_in_map, r.odom_in_map, tc).ate_rmse_m;
+  const double slam_ate = eval::ComputeTrajectoryError(r.truth_in_map, est, tc).ate_rmse_m;
+  RecordProperty("odom_ate_m", std::to_string(odom_ate));
+  RecordProperty("slam_ate_m", std::to_string(slam_ate));
+  EXPECT_LT(slam_ate, odom_ate + 0.05);
+}
+
 // Same scenario and seed → bit-identical trajectory and map (DESIGN.md "Randomness and determinism").
 TEST(ClosedLoop, DeterministicForSameSeed) {
   ResolvedRun run = Resolve("meeting_room_2_people.yaml");

@@ -10,6 +10,7 @@
 
 #include "core/slam/rbpf/gaussian_proposal.hpp"
 #include "core/slam/rbpf/motion_model.hpp"
+#include "core/slam/rbpf/relocalization.hpp"
 #include "core/slam/rbpf/resampling.hpp"
 
 namespace mwf::slam::rbpf {
@@ -220,6 +221,25 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
   // the motion sample. Climbing from the prediction, a twin (same pose and map as an earlier
   // particle, see Particle::twin_of) climbs as that particle does, so its climb and fit are reused.
   const bool from_prediction = gaussian && extra_xy == 0.0 && extra_theta == 0.0;
+  // After bad odometry: the window of its extra noise is searched once, in the map of the particle of
+  // highest weight (relocalization.hpp), and every particle's climb starts from its prediction moved
+  // by the correction found there (the particles' maps agree to within a few cells).
+  std::vector<Pose2> starts = sampled;
+  if (extra_xy > 0.0 || extra_theta > 0.0) {
+    std::size_t top = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (particles_[i].log_weight > particles_[top].log_weight) top = i;
+    // ±3 sigmas of the extra noise; after a jump (whose noise is in extra_theta) every heading, as
+    // the odometry says nothing of the turn it hid.
+    RelocalizationWindow window;
+    window.half_xy_m = 3.0 * extra_xy;
+    window.half_theta_rad = extra_theta >= config_.jump_sigma_theta_rad ? M_PI : 3.0 * extra_theta;
+    const RelocalizationResult found =
+        Relocalize(matcher_, particles_[top].map, particles_[top].pose * mount, beams.match, window);
+    if (found.moved) ++counters_.relocalizations;
+    const Pose2 correction = particles_[top].pose.Inverse() * (found.laser_pose * mount_inv);
+    for (std::size_t i = 0; i < n; ++i) starts[i] = particles_[i].pose * correction;
+  }
   std::vector<std::size_t> leaders, twins;
   for (std::size_t i = 0; i < n; ++i) (from_prediction && particles_[i].twin_of >= 0 ? twins : leaders).push_back(i);
   std::vector<MatchResult> climbs(n);
@@ -240,7 +260,7 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
   ForEachParticle(leaders.size(), [&](std::size_t k) {
     const std::size_t i = leaders[k];
     const Particle& p = particles_[i];
-    climbs[i] = matcher_.Optimize(p.map, (from_prediction ? p.pose : sampled[i]) * mount, beams.match,
+    climbs[i] = matcher_.Optimize(p.map, (from_prediction ? p.pose : starts[i]) * mount, beams.match,
                                   beams.coarse.points.empty() ? nullptr : &beams.coarse);
     if (gaussian && climbs[i].score > config_.minimum_score) {
       const MotionPrior prior{p.pose_at_update, motion_since_update_, config_.motion, extra_xy, extra_theta};
@@ -340,6 +360,7 @@ SlamStats RbpfSlam::Stats() const {
   add("beam_count_changes", static_cast<double>(counters_.beam_count_changes));
   add("odom_missing", static_cast<double>(counters_.odom_missing));
   add("odom_jumps", static_cast<double>(counters_.odom_jumps));
+  add("relocalizations", static_cast<double>(counters_.relocalizations));
   add("matches_rejected", static_cast<double>(counters_.matches_rejected));
   add("last_neff", counters_.last_neff);
   add("live_tiles", static_cast<double>(LiveTiles()));

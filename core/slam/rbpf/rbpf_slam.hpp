@@ -48,6 +48,7 @@ struct RbpfCounters {
   std::size_t odom_missing = 0;
   std::size_t odom_jumps = 0;
   std::size_t matches_rejected = 0;  // particle matches at or below minimum_score
+  std::size_t relocalizations = 0;   // searches after bad odometry that moved the pose (relocalization.hpp)
   double last_neff = 0.0;
 };
 

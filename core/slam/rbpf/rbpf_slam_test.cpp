@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 #include <tuple>
 
 #include "core/slam/rbpf/sim_room_testing.hpp"
@@ -267,21 +268,28 @@ TEST(RbpfSlam, HandlesBeamCountChangesJumpsAndMissingOdometry) {
 // the scan matcher's starts over that noise, so the filter finds the robot again (climbing from
 // the zero-motion prediction alone, the Gaussian proposal does not).
 TEST(RbpfSlam, FindsTheRobotAfterAJumpThatHidesMotion) {
+  // Six scans are lost while the robot turns 1 rad in place, then the odometry jumps by 100 m: the
+  // search over the jump's window (every heading, relocalization.hpp) finds the pose, for any seed.
   const SimRun run = MakeRun(361);
-  for (const Proposal proposal : {Proposal::kGaussian, Proposal::kGmapping}) {
-    RbpfConfig c = TestConfig();
-    c.proposal = proposal;
-    RbpfSlam slam(c);
-    const std::size_t n = 150;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i >= 80 && i < 86) continue;
-      const Pose2 odom = i >= 86 ? Pose2{100.0, -50.0, 1.0} * run.odom[i] : run.odom[i];
-      slam.AddScan(run.scans[i], Odometry{run.scans[i].stamp_s, odom, {}});
+  for (const Proposal proposal : {Proposal::kGaussian, Proposal::kGmapping})
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      RbpfConfig c = TestConfig();
+      c.proposal = proposal;
+      c.seed = seed;
+      RbpfSlam slam(c);
+      const std::size_t n = 150;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i >= 80 && i < 86) continue;
+        const Pose2 odom = i >= 86 ? Pose2{100.0, -50.0, 1.0} * run.odom[i] : run.odom[i];
+        slam.AddScan(run.scans[i], Odometry{run.scans[i].stamp_s, odom, {}});
+      }
+      const std::string what = std::string(ToString(proposal)) + " seed " + std::to_string(seed);
+      EXPECT_NEAR(WrapAngle(run.truth[86].theta - run.truth[79].theta), 1.0, 0.05);  // the turn hidden
+      EXPECT_EQ(slam.counters().odom_jumps, 1u) << what;
+      EXPECT_EQ(slam.counters().relocalizations, 1u) << what;
+      EXPECT_NEAR(slam.CurrentPose().x, run.truth[n - 1].x, 0.2) << what;
+      EXPECT_NEAR(slam.CurrentPose().y, run.truth[n - 1].y, 0.2) << what;
     }
-    EXPECT_EQ(slam.counters().odom_jumps, 1u);
-    EXPECT_NEAR(slam.CurrentPose().x, run.truth[n - 1].x, 0.2) << ToString(proposal);
-    EXPECT_NEAR(slam.CurrentPose().y, run.truth[n - 1].y, 0.2) << ToString(proposal);
-  }
 }
 
 // The bound holds with the particles inserted on one thread or on two (a concurrent-write phase), and

@@ -1,0 +1,87 @@
+#include "core/slam/rbpf/relocalization.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace mwf::slam::rbpf {
+namespace {
+constexpr std::size_t kFirstLevelKept = 8;  // poses of the first level refined by the second
+}  // namespace
+
+RelocalizationResult Relocalize(const ScanMatcher& matcher, const grid::LogOddsGrid& map, const Pose2& guess,
+                                const MatchBeams& beams, const RelocalizationWindow& window) {
+  RelocalizationResult r;
+  const MatchResult at_guess = matcher.Optimize(map, guess, beams);
+  r.laser_pose = at_guess.laser_pose;
+  r.score = at_guess.score;
+  MatchBeams sparse = ThinBeams(beams, window.point_spacing_m);
+  if (sparse.points.size() > static_cast<std::size_t>(window.max_points)) {  // every k-th of them
+    MatchBeams fewer;
+    const std::size_t k = (sparse.points.size() + window.max_points - 1) / window.max_points;
+    for (std::size_t i = 0; i < sparse.points.size(); i += k) {
+      fewer.points.push_back(sparse.points[i]);
+      fewer.dirs.push_back(sparse.dirs[i]);
+    }
+    sparse = std::move(fewer);
+  }
+  if (sparse.points.empty() || !(window.half_xy_m >= 0) || !(window.step_xy_m > 0)) return r;
+  std::vector<double> ranges;
+  for (const Eigen::Vector2d& p : sparse.points) ranges.push_back(p.norm());
+  std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(ranges.size() / 2), ranges.end());
+  const double median_range_m = std::max(ranges[ranges.size() / 2], 1.0);
+  const double res = map.resolution();
+  // One level of the search: the poses within ±half_xy, ±half_theta of each centre, on a grid whose
+  // step is the reach of the widened kernel (at most 10 cells, the matcher's bound) and whose θ step
+  // moves an end point at the median range by about as much (farther ones move more; the next level
+  // and the final climb correct that). Returns the `keep` best (score, pose), best first.
+  using Scored = std::pair<double, Pose2>;
+  auto level = [&](const std::vector<Pose2>& centres, double reach_wanted_m, double half_xy, double half_theta,
+                   std::size_t keep, double* step_theta_out) {
+    MatcherConfig wide = matcher.config();
+    wide.kernel_size = std::clamp(static_cast<int>(std::ceil(reach_wanted_m / res)), 1, 10);
+    const double reach_m = wide.kernel_size * res;
+    wide.sigma = reach_m * reach_m;
+    const ScanMatcher coarse(wide);
+    const double step_theta = std::clamp(reach_m / median_range_m, 0.01, 0.2);
+    *step_theta_out = step_theta;
+    const int nxy = static_cast<int>(std::ceil(half_xy / reach_m));
+    const int nth = static_cast<int>(std::ceil(std::clamp(half_theta, 0.0, M_PI) / step_theta));
+    std::vector<Scored> best;
+    for (const Pose2& c : centres)
+      for (int k = -nth; k <= nth; ++k)
+        for (int j = -nxy; j <= nxy; ++j)
+          for (int i = -nxy; i <= nxy; ++i) {
+            const Pose2 p{c.x + i * reach_m, c.y + j * reach_m, WrapAngle(c.theta + k * step_theta)};
+            const double s = coarse.Score(map, p, sparse);
+            ++r.grid_evaluations;
+            if (best.size() == keep && s <= best.back().first) continue;
+            // Insert keeping the order (best first; equal scores keep the earlier pose first).
+            auto at = std::upper_bound(best.begin(), best.end(), s,
+                                       [](double v, const Scored& e) { return v > e.first; });
+            best.insert(at, {s, p});
+            if (best.size() > keep) best.pop_back();
+          }
+    return best;
+  };
+  // Two levels: a grid of 3 steps over the whole window, then a grid of one step around each of its
+  // best poses.
+  double step_theta_1 = 0.0, step_theta_2 = 0.0;
+  const std::vector<Scored> first =
+      level({guess}, 3.0 * window.step_xy_m, window.half_xy_m, window.half_theta_rad, kFirstLevelKept, &step_theta_1);
+  std::vector<Pose2> centres;
+  for (const Scored& c : first) centres.push_back(c.second);
+  const double reach_1 = std::clamp(std::ceil(3.0 * window.step_xy_m / res), 1.0, 10.0) * res;
+  const std::vector<Scored> second = level(centres, window.step_xy_m, reach_1, step_theta_1, 1, &step_theta_2);
+  const Pose2 best = second.front().second;
+  const MatchResult refined = matcher.Optimize(map, best, beams);
+  if (refined.score > r.score) {
+    r.laser_pose = refined.laser_pose;
+    r.score = refined.score;
+    r.moved = true;
+  }
+  return r;
+}
+
+}  // namespace mwf::slam::rbpf

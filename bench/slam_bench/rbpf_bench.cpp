@@ -122,14 +122,10 @@ BENCHMARK(BM_FilterUpdateThinned)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
 // One score evaluation of a 1081-beam scan against a room map at 0.02 m (the hill climber's unit of
 // work, about 40-70 per particle and update): kernel_size and free_check as arguments.
 void BM_MatcherScore(benchmark::State& state) {
-  const auto room = rbpf::testing::AsymmetricRoom();
-  grid::GridConfig g;
-  grid::LogOddsGrid map(g);
-  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}})
-    rbpf::testing::InsertScan(map, rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0), p);
-  const Pose2 truth{4.0, 3.8, 0.4};
-  const rbpf::MatchBeams b =
-      rbpf::testing::BeamsOf(rbpf::testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0));
+  const rbpf::testing::RoomMatchCase room = rbpf::testing::MakeRoomMatchCase();
+  const grid::LogOddsGrid& map = room.map;
+  const Pose2 truth = room.truth;
+  const rbpf::MatchBeams& b = room.beams;
   rbpf::MatcherConfig mc;
   mc.kernel_size = static_cast<int>(state.range(0));
   mc.free_check = state.range(1) != 0;
@@ -144,14 +140,10 @@ BENCHMARK(BM_MatcherScore)->Args({1, 1})->Args({1, 0})->Args({2, 1});
 // The search after an odometry jump (relocalization.hpp): a 1081-beam scan against the room map at
 // 0.02 m, over ±1.5 m (3 jump sigmas) and every heading, from a guess 0.9 m and 1.4 rad off.
 void BM_Relocalize(benchmark::State& state) {
-  const auto room = rbpf::testing::AsymmetricRoom();
-  grid::GridConfig g;
-  grid::LogOddsGrid map(g);
-  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}})
-    rbpf::testing::InsertScan(map, rbpf::testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0), p);
-  const Pose2 truth{4.0, 3.8, 0.4};
-  const rbpf::MatchBeams b =
-      rbpf::testing::BeamsOf(rbpf::testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0));
+  const rbpf::testing::RoomMatchCase room = rbpf::testing::MakeRoomMatchCase();
+  const grid::LogOddsGrid& map = room.map;
+  const Pose2 truth = room.truth;
+  const rbpf::MatchBeams& b = room.beams;
   const rbpf::ScanMatcher m{rbpf::MatcherConfig{}};
   rbpf::RelocalizationWindow w;
   w.half_xy_m = 1.5;

@@ -9,29 +9,11 @@
 namespace mwf::slam::rbpf {
 namespace {
 
-// A map of the L-shaped room from three scans and a scan taken at `truth`.
-struct Room {
-  grid::LogOddsGrid map{grid::GridConfig{}};
-  MatchBeams beams;
-  Pose2 truth{4.0, 3.8, 0.4};
-  explicit Room(double resolution_m) : map(Config(resolution_m)) {
-    const auto room = testing::AsymmetricRoom();
-    for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}})
-      testing::InsertScan(map, testing::SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0), p);
-    beams = testing::BeamsOf(testing::SimulateScan(room, truth, 1081, 1.5 * M_PI, 30.0));
-  }
-  static grid::GridConfig Config(double resolution_m) {
-    grid::GridConfig g;
-    g.resolution_m = resolution_m;
-    return g;
-  }
-};
-
 // Far outside the climb's reach (0.9 m and 1.4 rad off), the search finds the pose, at the paper's
 // 0.02 m and at GMapping's 0.05 m.
 TEST(Relocalize, FindsAPoseFarOutsideTheClimbsReach) {
   for (const double res : {0.02, 0.05}) {
-    const Room room(res);
+    const testing::RoomMatchCase room = testing::MakeRoomMatchCase(res);
     const ScanMatcher matcher{MatcherConfig{}};
     const Pose2 guess{room.truth.x + 0.7, room.truth.y - 0.55, room.truth.theta - 1.4};
     EXPECT_GT(std::hypot(matcher.Optimize(room.map, guess, room.beams).laser_pose.x - room.truth.x,
@@ -52,7 +34,7 @@ TEST(Relocalize, FindsAPoseFarOutsideTheClimbsReach) {
 
 // From the true pose nothing better is found: the result is the climb from the guess.
 TEST(Relocalize, KeepsTheGuessWhenItIsRight) {
-  const Room room(0.05);
+  const testing::RoomMatchCase room = testing::MakeRoomMatchCase(0.05);
   const ScanMatcher matcher{MatcherConfig{}};
   RelocalizationWindow w;
   w.half_xy_m = 1.0;
@@ -67,7 +49,7 @@ TEST(Relocalize, KeepsTheGuessWhenItIsRight) {
 
 // With no window, or no beams, only the climb from the guess is done.
 TEST(Relocalize, EmptyWindowOrScanIsTheClimb) {
-  const Room room(0.05);
+  const testing::RoomMatchCase room = testing::MakeRoomMatchCase(0.05);
   const ScanMatcher matcher{MatcherConfig{}};
   RelocalizationWindow w;
   const RelocalizationResult none = Relocalize(matcher, room.map, room.truth, MatchBeams{}, w);

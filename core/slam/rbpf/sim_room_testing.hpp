@@ -46,4 +46,22 @@ inline void InsertScan(grid::LogOddsGrid& map, const LaserScan& s, const Pose2& 
     if (s.IsValid(i)) map.InsertBeam(laser.Translation(), laser.Transform(s.Point(i)), true);
 }
 
+// A map of the room from three 1081-beam scans and the beams of a fourth scan taken at `truth`: the
+// matcher's test and benchmark case.
+struct RoomMatchCase {
+  grid::LogOddsGrid map;
+  MatchBeams beams;
+  Pose2 truth{4.0, 3.8, 0.4};
+};
+inline RoomMatchCase MakeRoomMatchCase(double resolution_m = 0.02) {
+  grid::GridConfig g;
+  g.resolution_m = resolution_m;
+  RoomMatchCase c{grid::LogOddsGrid(g), {}};
+  const auto room = AsymmetricRoom();
+  for (const Pose2& p : {Pose2{2.0, 2.0, 0.3}, Pose2{5.0, 2.5, 1.8}, Pose2{3.0, 6.0, -0.7}})
+    InsertScan(c.map, SimulateScan(room, p, 1081, 1.5 * M_PI, 30.0), p);
+  c.beams = BeamsOf(SimulateScan(room, c.truth, 1081, 1.5 * M_PI, 30.0));
+  return c;
+}
+
 }  // namespace mwf::slam::rbpf::testing

@@ -23,3 +23,8 @@ add_test(NAME cli.SimWithSet
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim_set.sh $<TARGET_FILE:mwf> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_set)
 set_tests_properties(cli.SimWithSet PROPERTIES LABELS scenario)
+
+# Bad input to `mwf validate` and `mwf slam` (hand-made files, no data needed).
+add_test(NAME cli.BadInputIsAClearError
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_input.sh $<TARGET_FILE:mwf> ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input)
+set_tests_properties(cli.BadInputIsAClearError PROPERTIES LABELS unit)

@@ -251,6 +251,9 @@ void RunSlam(const std::string& log, const std::string& backend, const std::stri
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::filesystem::create_directories(out_dir);
   const std::vector<slam::StampedPose> traj = s->Trajectory();
+  if (traj.empty())
+    throw std::runtime_error(log + ": no scan of its " + std::to_string(in.scans.size()) +
+                             " was usable (bad headers, no valid beam, or no odometry); nothing written");
   exporter::WritePoseText(traj, out_dir + "/trajectory.txt");
   exporter::WriteTum(traj, out_dir + "/trajectory.tum");
   exporter::SaveMap(s->Map(), out_dir + "/map");

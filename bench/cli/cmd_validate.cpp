@@ -29,8 +29,9 @@ const mwf::cli::Registrar kValidate("validate", [](CLI::App& app) {
                     s.people.size(), s.duration_s, static_cast<unsigned long long>(s.seed));
         Summarise(s.geometry, "  ");
       } else {
+        const mwf::world::Geometry g = mwf::world::ParseGeometry(doc);  // throws before "ok" is printed
         std::printf("%s: ok: ", f.c_str());
-        Summarise(mwf::world::ParseGeometry(doc), "");
+        Summarise(g, "");
       }
     }
   });

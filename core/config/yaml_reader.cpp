@@ -156,6 +156,9 @@ void MapReader::Fail(const std::string& key, const std::string& message) const {
 
 void MapReader::Finish() const {
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar())
+      throw ConfigError(Where(file_, kv.first, KeyPath("?")) + ": expected a plain key (a name), got a " +
+                        (kv.first.IsSequence() ? "list" : "mapping"));
     const std::string key = kv.first.as<std::string>();
     if (!used_.count(key)) {
       std::string known;

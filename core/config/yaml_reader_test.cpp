@@ -62,6 +62,17 @@ TEST(YamlReader, UnknownKeyRejected) {
   EXPECT_NE(e.find("u.yaml:2:1: key 'bogus': unknown key"), std::string::npos) << e;
 }
 
+// A key that is a list or a mapping (YAML's "? [a, b]") is named by line, not a yaml-cpp conversion error.
+TEST(YamlReader, NonScalarKeyNamesLine) {
+  const Document d = LoadString("a: 1\n? [x, y]\n: 2\n", "k.yaml");
+  MapReader r(d.root, d.file);
+  double a = 0;
+  r.Optional("a", a);
+  const std::string e = ErrorOf([&] { r.Finish(); });
+  EXPECT_NE(e.find("k.yaml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a plain key (a name), got a list"), std::string::npos) << e;
+}
+
 TEST(YamlReader, ExpectAndMissingRequired) {
   const Document d = LoadString("size: -2\n", "e.yaml");
   MapReader r(d.root, d.file);

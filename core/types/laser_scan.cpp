@@ -7,6 +7,10 @@ namespace mwf {
 std::optional<std::string> CheckScanConsistency(const LaserScan& s) {
   std::ostringstream e;
   if (s.ranges.empty()) return std::string("scan has no ranges");
+  if (!std::isfinite(s.stamp_s)) {
+    e << "stamp must be finite, got " << s.stamp_s;
+    return e.str();
+  }
   if (!std::isfinite(s.angle_increment) || s.angle_increment == 0.0) {
     e << "angle_increment must be finite and non-zero, got " << s.angle_increment;
     return e.str();

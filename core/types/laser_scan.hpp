@@ -39,7 +39,7 @@ struct LaserScan {
   std::size_t size() const { return ranges.size(); }
 };
 
-// Checks the header of a scan against its range count (angle_max ≈ angle_min + (n-1)·increment,
+// Checks the header of a scan (a finite stamp) and its range count against it (angle_max ≈ angle_min + (n-1)·increment,
 // increment non-zero, limits ordered, intensities empty or matching). Returns an error text, or
 // nullopt when consistent. Recorded scans from real drivers are accepted within half a beam.
 std::optional<std::string> CheckScanConsistency(const LaserScan& scan);

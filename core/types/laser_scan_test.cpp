@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mwf {
 namespace {
 
@@ -43,6 +45,12 @@ TEST(LaserScan, ConsistencyCheck) {
   s = Utm30();
   s.ranges.clear();
   EXPECT_TRUE(CheckScanConsistency(s).has_value());
+  for (const double stamp : {NAN, INFINITY}) {
+    s = Utm30();
+    s.stamp_s = stamp;
+    ASSERT_TRUE(CheckScanConsistency(s).has_value());
+    EXPECT_NE(CheckScanConsistency(s)->find("stamp must be finite"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -49,6 +49,12 @@ struct Line {
     if (!v) Fail(std::string(tok[0]) + ": expected a number for " + what + ", found '" + std::string(tok[i]) + "'");
     return *v;
   }
+  // A time: a number that is finite (a NaN stamp would defeat every later ordering check).
+  double Stamp(std::size_t i, const char* what) const {
+    const double v = Num(i, what);
+    if (!std::isfinite(v)) Fail(std::string(tok[0]) + ": expected a finite " + what + ", found '" + std::string(tok[i]) + "'");
+    return v;
+  }
   std::size_t Count(std::size_t i, const char* what, std::size_t max) const {
     const double v = Num(i, what);
     if (v < 0 || v != std::floor(v) || v > static_cast<double>(max)) {
@@ -65,7 +71,7 @@ struct Line {
   }
   void Tail(std::size_t i, double* logger_ts, std::string* host) const {
     if (i < tok.size()) *host = std::string(tok[i]);
-    *logger_ts = i + 1 < tok.size() ? Num(i + 1, "logger timestamp") : 0.0;
+    *logger_ts = i + 1 < tok.size() ? Stamp(i + 1, "logger timestamp") : 0.0;
   }
 };
 
@@ -79,7 +85,7 @@ std::optional<double> NumParam(const CarmenLog& log, std::string_view name) {
   return ParseDouble(*v);
 }
 
-Geometry FlaserGeometry(std::size_t n, const CarmenLog& log, const CarmenReadOptions& opt) {
+Geometry FlaserGeometry(const Line& l, std::size_t n, const CarmenLog& log, const CarmenReadOptions& opt) {
   if (opt.fov_rad) {
     auto [a, inc] = FlaserBeamGeometry(n, opt.fov_rad);
     return {a, inc};
@@ -89,9 +95,17 @@ Geometry FlaserGeometry(std::size_t n, const CarmenLog& log, const CarmenReadOpt
   const auto ainc = NumParam(log, "mwf_laser_angle_increment_rad");
   if (beams && amin && ainc && *beams == static_cast<double>(n)) return {*amin, *ainc};
   std::optional<double> fov;
-  if (auto f = NumParam(log, "laser_front_laser_fov")) fov = *f * kDeg;
+  if (auto f = NumParam(log, "laser_front_laser_fov")) {
+    if (!(*f > 0.0 && *f <= 360.0))
+      l.Fail("FLASER: PARAM laser_front_laser_fov: expected degrees in (0, 360], found " + std::to_string(*f));
+    fov = *f * kDeg;
+  }
   auto [a, inc] = FlaserBeamGeometry(n, fov);
-  if (auto r = NumParam(log, "laser_front_laser_resolution"); r && *r > 0) inc = *r * kDeg;
+  if (auto r = NumParam(log, "laser_front_laser_resolution"); r && *r > 0) {
+    if (!(*r <= 360.0))
+      l.Fail("FLASER: PARAM laser_front_laser_resolution: expected degrees in (0, 360], found " + std::to_string(*r));
+    inc = *r * kDeg;
+  }
   return {a, inc};
 }
 
@@ -141,8 +155,8 @@ void ParseLine(const Line& l, CarmenLog& log, const CarmenReadOptions& opt, doub
     const std::size_t p = 2 + n;
     rec.laser_pose = {l.Num(p, "x"), l.Num(p + 1, "y"), l.Num(p + 2, "theta")};
     rec.odom_pose = {l.Num(p + 3, "odom_x"), l.Num(p + 4, "odom_y"), l.Num(p + 5, "odom_theta")};
-    const Geometry g = FlaserGeometry(n, log, opt);
-    FillScan(rec.scan, g.angle_min, g.angle_increment, default_max, l.Num(p + 6, "timestamp"));
+    const Geometry g = FlaserGeometry(l, n, log, opt);
+    FillScan(rec.scan, g.angle_min, g.angle_increment, default_max, l.Stamp(p + 6, "timestamp"));
     l.Tail(p + 7, &rec.logger_timestamp_s, &rec.host);
     log.lasers.push_back(std::move(rec));
   } else if (kw == "ROBOTLASER1") {
@@ -164,7 +178,7 @@ void ParseLine(const Line& l, CarmenLog& log, const CarmenReadOptions& opt, doub
     }
     rec.laser_pose = {l.Num(p, "laser_x"), l.Num(p + 1, "laser_y"), l.Num(p + 2, "laser_theta")};
     rec.odom_pose = {l.Num(p + 3, "robot_x"), l.Num(p + 4, "robot_y"), l.Num(p + 5, "robot_theta")};
-    FillScan(rec.scan, start, res, max_range, l.Num(p + 11, "timestamp"));
+    FillScan(rec.scan, start, res, max_range, l.Stamp(p + 11, "timestamp"));
     l.Tail(p + 12, &rec.logger_timestamp_s, &rec.host);
     log.lasers.push_back(std::move(rec));
   } else if (kw == "ODOM") {
@@ -175,7 +189,7 @@ void ParseLine(const Line& l, CarmenLog& log, const CarmenReadOptions& opt, doub
     rec.odometry.twist.vx = l.Num(4, "tv");
     rec.odometry.twist.wz = l.Num(5, "rv");
     rec.accel = l.Num(6, "accel");
-    rec.odometry.stamp_s = l.Num(7, "timestamp");
+    rec.odometry.stamp_s = l.Stamp(7, "timestamp");
     l.Tail(8, &rec.logger_timestamp_s, &rec.host);
     log.odometry.push_back(std::move(rec));
   } else if (kw == "NEFF") {

@@ -157,6 +157,14 @@ TEST(CarmenErrors, BadLinesNamedByLine) {
   ExpectError("FLASER 99999999999 1\n", "bad.log:1: FLASER: expected a count");
   ExpectError("FLASER 2 1 2 0 0 0 0 0 0 nan?\n", "bad.log:1: FLASER: expected a number for timestamp");
   ExpectError("PARAM lonely\n", "bad.log:1: PARAM: expected 'PARAM name value");
+  // Times must be finite: a NaN stamp would switch off every later ordering check.
+  ExpectError("FLASER 2 1 2 0 0 0 0 0 0 nan\n", "bad.log:1: FLASER: expected a finite timestamp, found 'nan'");
+  ExpectError("ODOM 1 2 3 0 0 0 inf\n", "bad.log:1: ODOM: expected a finite timestamp, found 'inf'");
+  ExpectError("FLASER 2 1 2 0 0 0 0 0 0 5 host -inf\n", "bad.log:1: FLASER: expected a finite logger timestamp");
+  ExpectError("PARAM laser_front_laser_fov 1e308\nFLASER 2 1 2 0 0 0 0 0 0 5\n",
+              "bad.log:2: FLASER: PARAM laser_front_laser_fov: expected degrees in (0, 360]");
+  ExpectError("PARAM laser_front_laser_fov -180\nFLASER 2 1 2 0 0 0 0 0 0 5\n",
+              "bad.log:2: FLASER: PARAM laser_front_laser_fov: expected degrees in (0, 360]");
 }
 
 TEST(CarmenErrors, SkipBadLinesCountsThem) {

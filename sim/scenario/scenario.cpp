@@ -248,9 +248,11 @@ Scenario LoadScenario(const std::string& path) {
   const YAML::Node params = r.Node("parameters", false);
   if (params.IsDefined() && !params.IsNull()) {
     r.Expect(params.IsMap(), "parameters", "a mapping of module name -> mapping of overrides");
-    for (const auto& kv : params)
+    for (const auto& kv : params) {
+      if (!kv.first.IsScalar()) FailAt(doc.file, kv.first, "parameters", "expected a module name as key");
       if (!kv.second.IsMap() && !kv.second.IsNull())
         FailAt(doc.file, kv.second, "parameters." + kv.first.as<std::string>(), "expected a mapping of overrides");
+    }
     s.parameters = params;
   } else {
     s.parameters = YAML::Node(YAML::NodeType::Map);

@@ -24,6 +24,8 @@ LaserConfig LoadLaserConfig(config::MapReader& r, LaserConfig c) {
   r.Optional("resolution_deg", c.resolution_deg);
   r.Expect(c.resolution_deg > 0.0 && c.resolution_deg <= c.fov_deg, "resolution_deg", "a beam spacing in (0, fov_deg]");
   const double steps = c.fov_deg / c.resolution_deg;
+  r.Expect(steps <= kMaxLaserBeams - 1, "resolution_deg",
+           "a spacing giving at most " + std::to_string(kMaxLaserBeams) + " beams over fov_deg");
   r.Expect(std::abs(steps - std::round(steps)) < 1e-6, "resolution_deg", "a spacing that divides fov_deg evenly");
   r.Optional("rate_hz", c.rate_hz);
   r.Expect(c.rate_hz > 0.0, "rate_hz", "a scan rate > 0");

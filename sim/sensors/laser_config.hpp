@@ -16,6 +16,9 @@ enum class RangeNoise {
   kNone,            // exact ranges (tests)
 };
 
+// Bound on the simulated scanner's beams per scan (a UTM-30LX has 1081; 0.01° over 360° is 36001).
+constexpr int kMaxLaserBeams = 100000;
+
 struct LaserConfig {
   std::string frame_id = "laser";
   double fov_deg = 270.0;            // centred on the sensor x axis

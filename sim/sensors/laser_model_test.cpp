@@ -174,6 +174,17 @@ TEST(LaserConfigLoad, ReadsAndValidates) {
   auto bad = config::LoadString("fov_deg: 270\nresolution_deg: 0.7\n", "b.yaml");
   config::MapReader rb(bad.root, bad.file);
   EXPECT_THROW(LoadLaserConfig(rb), config::ConfigError);
+  // A spacing giving more than kMaxLaserBeams beams is refused (1e-6° would be 270 million beams).
+  for (const char* tiny : {"1e-6", "1e-300"}) {
+    auto many = config::LoadString(std::string("fov_deg: 270\nresolution_deg: ") + tiny + "\n", "m.yaml");
+    config::MapReader rm(many.root, many.file);
+    try {
+      LoadLaserConfig(rm);
+      ADD_FAILURE() << tiny;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("at most 100000 beams"), std::string::npos) << e.what();
+    }
+  }
   auto unknown = config::LoadString("fov: 270\n", "u.yaml");
   config::MapReader ru(unknown.root, unknown.file);
   EXPECT_THROW(LoadLaserConfig(ru), config::ConfigError);

@@ -1,6 +1,7 @@
 #include "bench/run/run_config.hpp"
 
 #include <filesystem>
+#include <utility>
 
 #include "bench/run/run_scenario.hpp"
 #include "core/config/yaml_reader.hpp"
@@ -46,6 +47,7 @@ bool HasLeader(const scenario::Scenario& s) {
 }
 
 void ResolveModules(ResolvedRun& r);
+void CheckOtherBackEnds(const ResolvedRun& r);
 
 }  // namespace
 
@@ -66,10 +68,25 @@ ResolvedRun ResolveRun(const RunOptions& options) {
     throw std::invalid_argument(r.scenario.file + ": --drive follow needs a person with role leader");
   r.out_dir = options.out_dir.empty() ? DefaultOutDir(r) : options.out_dir;
   MakeRunSlam(r);  // validates the back end's parameters now, before a run folder is made (maps start empty)
+  CheckOtherBackEnds(r);
   return r;
 }
 
 namespace {
+
+// The sections of the back ends not chosen are checked as well, so that a bad value there (from the
+// scenario or --set) is an error rather than kept silently in run.yaml.
+void CheckOtherBackEnds(const ResolvedRun& r) {
+  for (const char* name : {"rbpf", "graph"}) {
+    if (r.options.slam == name) continue;
+    const YAML::Node section = std::as_const(r.scenario.parameters)[name];
+    if (!section.IsDefined() || section.IsNull()) continue;
+    ResolvedRun other = r;
+    other.options.slam = name;
+    other.slam_parameters = YAML::Clone(section);
+    MakeRunSlam(other);
+  }
+}
 
 // The simulator's and robot modules' configurations from r.scenario.parameters.
 void ResolveModules(ResolvedRun& r) {

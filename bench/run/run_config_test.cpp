@@ -51,6 +51,11 @@ TEST(RunConfig, SetErrorsNameTheArgument) {
   EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"graph.submaps.resolution_m=x"}, "graph")); }).rfind("--set graph.submaps.resolution_m=x: key 'parameters.graph.submaps.resolution_m'", 0),
             0u);
   EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"filter"})); }), "--set filter: expected KEY.PATH=VALUE, e.g. filter.zeta_m=0.3");
+  // So are those of the back end not chosen (they would be kept in run.yaml).
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"rbpf.particles=x"}, "graph")); }),
+            "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
+  EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"rbpf.particles=x"}, "none")); }),
+            "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
 }
 
 }  // namespace

@@ -8,6 +8,11 @@
 
 namespace mwf::world {
 
+// Largest coordinate magnitude (|x|, |y|) and size (a length, width or radius) the loaders accept,
+// in metres (worlds/README.md). Far beyond any indoor world, small enough that grids, renderings and
+// the simulator's float physics over the world's extent stay representable.
+inline constexpr double kMaxCoordinateM = 1e5;
+
 // A wall: line segments joining consecutive points, seen from both sides; closed joins last to first.
 struct Wall {
   std::vector<Eigen::Vector2d> points;

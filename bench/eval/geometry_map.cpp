@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 #include <stdexcept>
 
 #include "sim/scenario/geometry_query.hpp"
@@ -14,9 +16,10 @@ namespace {
 // Marks every cell a densely sampled segment passes through (step ≤ resolution / 8).
 void MarkSegment(OccupancyGrid& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double len = (b - a).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(len / (g.resolution_m / 8.0))));
-  for (int i = 0; i <= n; ++i) {
-    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
+  // Sample count in 64 bits: a segment across a 4e8-cell grid needs more than INT_MAX samples.
+  const auto n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(len / (g.resolution_m / 8.0))));
+  for (std::int64_t i = 0; i <= n; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / static_cast<double>(n));
     if (const auto c = g.WorldToCell(p)) g.at(c->x(), c->y()) = 1.0f;
   }
 }
@@ -32,8 +35,12 @@ void MarkOutline(OccupancyGrid& g, const std::vector<Eigen::Vector2d>& pts, bool
 
 }  // namespace
 
-OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resolution_m, double margin_m) {
-  if (!(resolution_m > 0.0)) throw std::invalid_argument("RasterizeGeometry: resolution_m must be > 0");
+RasterExtent GeometryRasterExtent(const world::Geometry& geometry, double resolution_m, double margin_m) {
+  if (!(resolution_m > 0.0) || !std::isfinite(resolution_m))
+    throw std::invalid_argument("RasterizeGeometry: resolution_m must be a positive finite number, got " +
+                                std::to_string(resolution_m));
+  if (!(margin_m >= 0.0) || !std::isfinite(margin_m))
+    throw std::invalid_argument("RasterizeGeometry: margin_m must be >= 0 and finite, got " + std::to_string(margin_m));
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   auto add = [&](const Eigen::Vector2d& p) {
     lo = lo.cwiseMin(p);
@@ -48,11 +55,31 @@ OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resoluti
     add(p.center + Eigen::Vector2d::Constant(p.radius_m));
   }
   if (lo.x() > hi.x()) throw std::invalid_argument("RasterizeGeometry: geometry '" + geometry.name + "' is empty");
-  const double ox = std::floor((lo.x() - margin_m) / resolution_m) * resolution_m;
-  const double oy = std::floor((lo.y() - margin_m) / resolution_m) * resolution_m;
-  const int w = static_cast<int>(std::ceil((hi.x() + margin_m - ox) / resolution_m)) + 1;
-  const int h = static_cast<int>(std::ceil((hi.y() + margin_m - oy) / resolution_m)) + 1;
-  if (static_cast<double>(w) * h > 4e8) throw std::invalid_argument("RasterizeGeometry: grid would exceed 4e8 cells");
+  RasterExtent e;
+  e.origin_x_m = std::floor((lo.x() - margin_m) / resolution_m) * resolution_m;
+  e.origin_y_m = std::floor((lo.y() - margin_m) / resolution_m) * resolution_m;
+  // Cell counts in double first: the extent of far-apart geometry does not fit an int.
+  const double w = std::ceil((hi.x() + margin_m - e.origin_x_m) / resolution_m) + 1.0;
+  const double h = std::ceil((hi.y() + margin_m - e.origin_y_m) / resolution_m) + 1.0;
+  if (!(w * h <= kMaxRasterCells)) {  // also catches NaN / inf from non-finite input
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "%s: the ground-truth map of world '%s' would have %.3g x %.3g = %.3g cells at %g m "
+                  "(at most %.0e): its geometry spans [%g, %g] x [%g, %g] m; keep the world compact or use a "
+                  "coarser map resolution",
+                  geometry.file.empty() ? "RasterizeGeometry" : geometry.file.c_str(), geometry.name.c_str(), w, h,
+                  w * h, resolution_m, kMaxRasterCells, lo.x(), hi.x(), lo.y(), hi.y());
+    throw std::invalid_argument(msg);
+  }
+  e.width = static_cast<int>(w);
+  e.height = static_cast<int>(h);
+  return e;
+}
+
+OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resolution_m, double margin_m) {
+  const RasterExtent e = GeometryRasterExtent(geometry, resolution_m, margin_m);
+  const double ox = e.origin_x_m, oy = e.origin_y_m;
+  const int w = e.width, h = e.height;
   OccupancyGrid g(resolution_m, Pose2{ox, oy, 0.0}, w, h);
   std::fill(g.cells.begin(), g.cells.end(), 0.0f);
   // Inside of solids: never seen by the laser.
@@ -71,6 +98,7 @@ OccupancyGrid RasterizeGeometry(const world::Geometry& geometry, double resoluti
   for (const auto& wall : geometry.walls) MarkOutline(g, wall.points, wall.closed);
   for (const auto& s : geometry.solids) MarkOutline(g, s.points, true);
   for (const auto& p : geometry.posts) {
+    // The circle fits in the grid (< 4e8 cells), so its perimeter / (resolution / 8) fits an int.
     const int n = std::max(16, static_cast<int>(std::ceil(2.0 * M_PI * p.radius_m / (resolution_m / 8.0))));
     std::vector<Eigen::Vector2d> circle;
     for (int i = 0; i < n; ++i) {

@@ -1,6 +1,9 @@
 // Tests of the exact ground-truth map rasterised from world geometry.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <string>
+
 #include "bench/eval/geometry_map.hpp"
 
 namespace mwf::eval {
@@ -51,6 +54,43 @@ TEST(GeometryMap, BadInputIsAClearError) {
   w.points = {{0, 0}, {1, 0}};
   g.walls.push_back(w);
   EXPECT_THROW(RasterizeGeometry(g, 0.0), std::invalid_argument);
+}
+
+std::string RasterError(const world::Geometry& g, double resolution_m) {
+  try {
+    RasterizeGeometry(g, resolution_m);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The fuzzer's world: a 4 m room plus an open wall far away. The cell count is checked in double
+// before any int conversion, and the message names the world's file, its extent and the resolution.
+TEST(GeometryMap, FarApartGeometryIsAClearErrorNotAnOverflow) {
+  world::Geometry g;
+  g.name = "room";
+  g.file = "worlds/room.yaml";
+  world::Wall room;
+  room.points = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  room.closed = true;
+  g.walls.push_back(room);
+  world::Wall far;
+  for (const double x : {1e6, 1e9, 1e30, 1e300}) {
+    far.points = {{x, 0}, {x, 1}};
+    g.walls.resize(1);
+    g.walls.push_back(far);
+    const std::string msg = RasterError(g, 0.02);
+    EXPECT_NE(msg.find("worlds/room.yaml: the ground-truth map of world 'room' would have"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("at 0.02 m (at most 4e+08)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("spans [0, "), std::string::npos) << msg;
+  }
+  g.walls.resize(1);
+  const RasterExtent e = GeometryRasterExtent(g, 0.02);
+  EXPECT_NEAR(e.width, 5.0 / 0.02 + 1, 1);  // 4 m + 2 x 0.5 m margin
+  EXPECT_EQ(RasterizeGeometry(g, 0.02).width, e.width);
+  EXPECT_NE(RasterError(g, std::numeric_limits<double>::infinity()).find("positive finite"), std::string::npos);
+  EXPECT_NE(RasterError(g, 1e-300).find("would have"), std::string::npos);
 }
 
 // A room with a cabinet against its wall: the wall behind the cabinet and the cabinet's back are

@@ -72,7 +72,7 @@ double Positive(MapReader& r, const std::string& key, double def, bool required)
   double v = def;
   if (required) v = r.Required<double>(key);
   else r.Optional(key, v);
-  r.Expect(v > 0.0, key, "a positive number (metres)");
+  r.Expect(v > 0.0 && v <= kMaxCoordinateM, key, "a positive number up to 1e5 (metres)");
   return v;
 }
 
@@ -85,10 +85,12 @@ Eigen::Vector2d ReadSize(MapReader& r, const std::string& key, const Eigen::Vect
       s.setConstant(config::ConvertNode<double>(n, r.file(), r.KeyPath(key)));
     } else {
       r.Expect(n.IsSequence() && n.size() == 2, key, "sizes [length, width] in metres or one number for a square");
-      s = ReadPoint(n, r.file(), r.KeyPath(key));
+      s = {config::ConvertNode<double>(n[0], r.file(), r.KeyPath(key) + "[0]"),
+           config::ConvertNode<double>(n[1], r.file(), r.KeyPath(key) + "[1]")};  // sizes, not a point
     }
   }
-  r.Expect(s.x() > 0.0 && s.y() > 0.0, key, "positive sizes [length, width] in metres");
+  r.Expect(s.x() > 0.0 && s.y() > 0.0 && s.x() <= kMaxCoordinateM && s.y() <= kMaxCoordinateM, key,
+           "positive sizes [length, width] up to 1e5 m");
   return s;
 }
 

@@ -90,9 +90,9 @@ TEST(GeometryLoader, MissingRequiredKey) {
 
 TEST(GeometryLoader, NegativeAndZeroSizes) {
   EXPECT_HAS(Err(std::string(kRoom) + "solids:\n  - box: {center: [5, 5], size_m: [-1, 1]}\n"),
-             "w.yaml:5:35: key 'solids[0].box.size_m': expected positive sizes [length, width] in metres");
+             "w.yaml:5:35: key 'solids[0].box.size_m': expected positive sizes [length, width] up to 1e5 m");
   EXPECT_HAS(Err(std::string(kRoom) + "posts:\n  - {center: [1, 1], radius_m: 0}\n"),
-             "w.yaml:5:32: key 'posts[0].radius_m': expected a positive number (metres), got '0'");
+             "w.yaml:5:32: key 'posts[0].radius_m': expected a positive number up to 1e5 (metres), got '0'");
   EXPECT_HAS(Err(std::string(kRoom) + "chairs:\n  - {center: [5, 5], size_m: -0.4}\n"),
              "key 'chairs[0].size_m': expected positive sizes");
   EXPECT_HAS(Err(std::string(kRoom) + "chairs:\n  - {center: [5, 5], size_m: [0.4]}\n"),
@@ -103,6 +103,24 @@ TEST(GeometryLoader, NegativeAndZeroSizes) {
              "key 'chairs[0].size_m': expected a size larger than twice the leg inset");
   EXPECT_HAS(Err(std::string(kRoom) + "tables:\n  - {center: [5, 5], size_m: [1, 1], legs_per_side: 1}\n"),
              "key 'tables[0].legs_per_side': expected a whole number from 2 to 10");
+}
+
+// Far-away geometry (the fuzzer's open wall at x = 1e9 beside a 4 m room) is rejected where it is
+// read, naming file:line:col and the coordinate's key, not after a whole run by the ground-truth raster.
+TEST(GeometryLoader, CoordinatesAndSizesAreBounded) {
+  const std::string room = "walls:\n  - closed: true\n    points: [[0, 0], [4, 0], [4, 4], [0, 4], [0, 0]]\n";
+  EXPECT_HAS(Err(room + "  - name: far_away\n    points: [[1e9, 0], [1e9, 1]]\n"),
+             "w.yaml:5:15: key 'walls[1].points[0][0]': expected a coordinate in [-1e5, 1e5] m, got '1e9'");
+  EXPECT_HAS(Err(room + "  - points: [[1, 1], [1, -100000.5]]\n"),
+             "key 'walls[1].points[1][1]': expected a coordinate in [-1e5, 1e5] m, got '-100000.5'");
+  EXPECT_HAS(Err(room + "solids:\n  - box: {center: [1e12, 1], size_m: 1}\n"),
+             "key 'solids[0].box.center[0]': expected a coordinate in [-1e5, 1e5] m");
+  EXPECT_HAS(Err("posts:\n  - {center: [0, 0], radius_m: 1e9}\n"),
+             "key 'posts[0].radius_m': expected a positive number up to 1e5 (metres), got '1e9'");
+  EXPECT_HAS(Err(room + "tables:\n  - {center: [2, 2], size_m: [1e300, 1]}\n"),
+             "key 'tables[0].size_m': expected positive sizes [length, width] up to 1e5 m");
+  // The bound itself is accepted.
+  EXPECT_EQ(Err("walls:\n  - points: [[-1e5, 0], [1e5, 0]]\n"), "");
 }
 
 TEST(GeometryLoader, PolygonNeedsThreePoints) {

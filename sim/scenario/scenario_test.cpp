@@ -112,6 +112,11 @@ TEST(ScenarioLoader, RobotStartMustBeFree) {
              "robot footprint (dingo-o, 0.69 x 0.52 m) at start overlaps post 'pole'");
 }
 
+TEST(ScenarioLoader, PositionsAreBounded) {
+  EXPECT_HAS(Load(kHead + "robot:\n  type: dingo-d\n  start: [1e9, 1, 0]\n"),
+             "s.yaml:6:11: key 'robot.start[0]': expected a coordinate in [-1e5, 1e5] m, got '1e9'");
+}
+
 TEST(ScenarioLoader, PeopleStartsMustBeFree) {
   const std::string p = "people:\n  - name: ann\n    role: walker\n";
   EXPECT_HAS(Load(kHead + kRobot + p + "    start: [5, 3.5]\n"),

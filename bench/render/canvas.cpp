@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "bench/render/canvas_impl.hpp"
@@ -14,6 +15,21 @@ constexpr int kMaxSidePx = 16384;  // Mesa's software renderbuffer limit
 
 Eigen::Vector2d Perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 
+// ceil(x) clamped to [lo, hi] in double before the conversion, so any x (huge, inf, NaN → lo) is safe.
+int ClampedCeil(double x, int lo, int hi) {
+  const double c = std::ceil(x);
+  if (!(c > lo)) return lo;
+  return c < hi ? static_cast<int>(c) : hi;
+}
+
+bool Finite(const Bounds& b) { return b.min.allFinite() && b.max.allFinite() && b.Size().allFinite(); }
+
+std::string BoundsText(const Bounds& b) {
+  char s[160];
+  std::snprintf(s, sizeof s, "[%g, %g] x [%g, %g] m", b.min.x(), b.max.x(), b.min.y(), b.max.y());
+  return s;
+}
+
 }  // namespace
 
 namespace gl {
@@ -21,8 +37,8 @@ namespace gl {
 void SetColor(Rgba c) { glColor4ub(c.r, c.g, c.b, c.a); }
 
 void Disc(const Eigen::Vector2d& c, double r) {
-  if (r <= 0.0) return;
-  const int n = std::clamp(static_cast<int>(std::ceil(2.0 * M_PI * r / 2.0)), 12, 256);
+  if (!(r > 0.0) || !std::isfinite(r)) return;
+  const int n = ClampedCeil(2.0 * M_PI * r / 2.0, 12, 256);
   glBegin(GL_TRIANGLE_FAN);
   glVertex2d(c.x(), c.y());
   for (int i = 0; i <= n; ++i) {
@@ -167,14 +183,19 @@ Canvas::Canvas(int width_px, int height_px, Rgba background) : impl_(std::make_u
 
 Canvas Canvas::ForBounds(const Bounds& world, double pixels_per_m, int max_side_px, int margin_px, Rgba background) {
   if (world.Empty()) throw RenderError("Canvas::ForBounds: empty world bounds");
-  if (!(pixels_per_m > 0.0) || max_side_px < 1 || margin_px < 0)
-    throw RenderError("Canvas::ForBounds: pixels_per_m must be > 0, max_side_px >= 1, margin_px >= 0");
+  if (!Finite(world)) throw RenderError("Canvas::ForBounds: world bounds " + BoundsText(world) + " are not finite");
+  if (!(pixels_per_m > 0.0) || max_side_px < 1 || margin_px < 0 || margin_px > kMaxSidePx)
+    throw RenderError("Canvas::ForBounds: pixels_per_m must be > 0, max_side_px >= 1, margin_px in [0, " +
+                      std::to_string(kMaxSidePx) + "]");
   Bounds view = world;
   if (view.Size().x() <= 0.0 || view.Size().y() <= 0.0) view = view.Padded(0.5);
-  const double usable = std::max(1, max_side_px - 2 * margin_px);
+  const int usable_px = std::max(1, max_side_px - 2 * margin_px);
+  const double usable = usable_px;
   const double ppm = std::min({pixels_per_m, usable / view.Size().x(), usable / view.Size().y()});
-  const int w = std::max(1, static_cast<int>(std::ceil(view.Size().x() * ppm - 1e-9))) + 2 * margin_px;
-  const int h = std::max(1, static_cast<int>(std::ceil(view.Size().y() * ppm - 1e-9))) + 2 * margin_px;
+  if (!std::isfinite(ppm))
+    throw RenderError("Canvas::ForBounds: world bounds " + BoundsText(view) + " are too small to scale to pixels");
+  const int w = ClampedCeil(view.Size().x() * ppm - 1e-9, 1, usable_px) + 2 * margin_px;
+  const int h = ClampedCeil(view.Size().y() * ppm - 1e-9, 1, usable_px) + 2 * margin_px;
   Canvas canvas(w, h, background);
   canvas.SetView(view, margin_px);
   return canvas;
@@ -189,6 +210,7 @@ int Canvas::height() const { return impl_->height; }
 
 void Canvas::SetView(const Bounds& world, int margin_px) {
   if (world.Empty()) throw RenderError("Canvas::SetView: empty world bounds");
+  if (!Finite(world)) throw RenderError("Canvas::SetView: world bounds " + BoundsText(world) + " are not finite");
   const double uw = impl_->width - 2.0 * margin_px, uh = impl_->height - 2.0 * margin_px;
   if (uw <= 0.0 || uh <= 0.0) throw RenderError("Canvas::SetView: margin leaves no drawing area");
   const Eigen::Vector2d size = world.Size();
@@ -197,6 +219,10 @@ void Canvas::SetView(const Bounds& world, int margin_px) {
   else if (size.x() > 0.0) s = uw / size.x();
   else if (size.y() > 0.0) s = uh / size.y();
   else throw RenderError("Canvas::SetView: world bounds have zero size");
+  // A view so small (or so large) that pixels per metre is not representable: nothing sensible to draw.
+  if (!std::isfinite(s) || !(s > 0.0))
+    throw RenderError("Canvas::SetView: world bounds " + BoundsText(world) + " give " + std::to_string(s) +
+                      " pixels per metre; expected a finite positive scale");
   impl_->scale = s;
   impl_->world_min = world.min;
   impl_->offset = {margin_px + 0.5 * (uw - size.x() * s), margin_px + 0.5 * (uh - size.y() * s)};
@@ -252,7 +278,7 @@ void Canvas::DrawPoints(const std::vector<Eigen::Vector2d>& pts, const std::vect
 
 void Canvas::DrawCircle(const Eigen::Vector2d& center, double radius_m, Rgba c, double width_px) {
   const double r_px = radius_m * impl_->scale;
-  const int n = std::clamp(static_cast<int>(std::ceil(2.0 * M_PI * r_px / 3.0)), 16, 256);
+  const int n = ClampedCeil(2.0 * M_PI * r_px / 3.0, 16, 256);
   std::vector<Eigen::Vector2d> pts;
   for (int i = 0; i < n; ++i) {
     const double a = 2.0 * M_PI * i / n;

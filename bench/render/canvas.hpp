@@ -69,7 +69,8 @@ class Canvas {
   // [1, OSMesa's maximum] or the OSMesa context cannot be created.
   Canvas(int width_px, int height_px, Rgba background = colors::kWhite);
   // A canvas sized to show `world` at pixels_per_m (each side capped at max_side_px, scale
-  // reduced to fit), with margin_px of blank border; the view is set to `world`.
+  // reduced to fit), with margin_px of blank border; the view is set to `world`. Throws RenderError
+  // for empty or non-finite bounds and for bounds too small to scale (a denormal-sized box).
   static Canvas ForBounds(const Bounds& world, double pixels_per_m, int max_side_px = 2000,
                           int margin_px = 10, Rgba background = colors::kWhite);
   ~Canvas();
@@ -82,7 +83,8 @@ class Canvas {
   int height() const;
 
   // Maps `world` into the canvas minus margin_px on each side, centred, same scale on both axes
-  // (aspect kept), y up. Throws RenderError for an empty box.
+  // (aspect kept), y up. Throws RenderError for an empty or non-finite box, or one whose pixels per
+  // metre is not a finite positive number.
   void SetView(const Bounds& world, int margin_px = 10);
   // Pixels per metre of the current view.
   double PixelsPerMetre() const;
@@ -96,7 +98,9 @@ class Canvas {
   void Clear(Rgba c);
   // Draws the grid as one texture (nearest-neighbour texels; when a cell is smaller than a
   // pixel, blocks of cells are pooled keeping occupied over free over unknown, so thin walls
-  // never vanish). grid_to_world places the grid frame in the world (e.g. a registration).
+  // never vanish; at most the whole grid becomes one texel, whatever the scale). grid_to_world places
+  // the grid frame in the world (e.g. a registration). Throws RenderError for a cell count that does
+  // not match width x height or a resolution that is not positive and finite.
   void DrawGrid(const OccupancyGrid& grid, const GridStyle& style = {}, const Pose2& grid_to_world = {});
   // A polyline through `pts` (closed joins last to first), width in pixels, round joins.
   void DrawPolyline(const std::vector<Eigen::Vector2d>& pts, Rgba c, double width_px = 1.0,

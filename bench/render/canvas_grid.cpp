@@ -2,6 +2,7 @@
 // texture size limit, in which case it is split into tiles of at most that size.
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "bench/render/canvas.hpp"
 #include "bench/render/canvas_impl.hpp"
@@ -44,9 +45,16 @@ void Canvas::DrawGrid(const OccupancyGrid& grid, const GridStyle& style, const P
     throw RenderError("Canvas::DrawGrid: grid has " + std::to_string(grid.cells.size()) + " cells, expected " +
                       std::to_string(grid.width) + "x" + std::to_string(grid.height));
   impl_->MakeCurrent();
-  // Cells per texel: pool blocks when a cell is smaller than a pixel.
+  if (!(grid.resolution_m > 0.0) || !std::isfinite(grid.resolution_m))
+    throw RenderError("Canvas::DrawGrid: grid resolution " + std::to_string(grid.resolution_m) +
+                      " m is not a positive finite number");
+  // Cells per texel: pool blocks when a cell is smaller than a pixel. Computed in double and capped
+  // at the grid's larger side (one texel for the whole grid), so a cell far smaller than a pixel
+  // (a tiny resolution, or a view spanning far-apart maps) cannot overflow the int.
   const double cell_px = grid.resolution_m * impl_->scale;
-  const int k = cell_px >= 1.0 ? 1 : static_cast<int>(std::ceil(1.0 / cell_px - 1e-9));
+  const int max_k = std::max(grid.width, grid.height);
+  const double k_wanted = cell_px >= 1.0 ? 1.0 : std::ceil(1.0 / cell_px - 1e-9);
+  const int k = k_wanted < max_k ? std::max(1, static_cast<int>(k_wanted)) : max_k;  // NaN, inf → max_k
   const int tw = (grid.width + k - 1) / k, th = (grid.height + k - 1) / k;
   std::vector<Pooled> pooled(static_cast<std::size_t>(tw) * th);
   for (int iy = 0; iy < grid.height; ++iy) {

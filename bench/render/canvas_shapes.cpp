@@ -86,7 +86,7 @@ void Canvas::DrawPose(const Pose2& pose, double length_m, Rgba c, double width_p
 void Canvas::DrawScaleBar(double length_m, Rgba c) {
   impl_->MakeCurrent();
   gl::SetColor(c);
-  const double len = length_m * impl_->scale;
+  const double len = std::clamp(length_m * impl_->scale, 0.0, 1e6);  // pixels; any scale stays drawable
   const double x0 = 8.0, y0 = 8.0;
   gl::Segment({x0, y0}, {x0 + len, y0}, 3.0);
   gl::Segment({x0 + 1.0, y0 - 1.5}, {x0 + 1.0, y0 + 6.0}, 2.0);

@@ -18,7 +18,10 @@ void Canvas::DrawTextPx(const Eigen::Vector2d& top_left_px, const std::string& t
   impl_->MakeCurrent();
   gl::SetColor(c);
   const int s = std::max(1, scale);
-  const long x0 = std::lround(top_left_px.x()), y0 = std::lround(top_left_px.y());
+  // Clamped first: a label of a far-away point must not overflow the rounding or the offsets below.
+  if (!std::isfinite(top_left_px.x()) || !std::isfinite(top_left_px.y())) return;
+  const long x0 = std::lround(std::clamp(top_left_px.x(), -1e9, 1e9));
+  const long y0 = std::lround(std::clamp(top_left_px.y(), -1e9, 1e9));
   static constexpr std::array<std::uint8_t, font::kHeight> kBox{0x1f, 0x1f, 0x1f, 0x1f, 0x1f, 0x1f, 0x1f};
   glBegin(GL_QUADS);
   for (std::size_t i = 0; i < text.size(); ++i) {

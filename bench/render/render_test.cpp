@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "bench/render/canvas.hpp"
 #include "bench/render/overlay.hpp"
@@ -134,6 +135,55 @@ TEST(Overlay, GroundTruthRedEstimateBlue) {
   EXPECT_EQ(at(1.55, 1.5), colors::kBlue);
   EXPECT_EQ(at(1.0, 0.55), colors::kBlue);  // estimate drawn over matching ground truth
   EXPECT_EQ(at(1.0, 1.5), colors::kWhite);
+}
+
+// The fuzzer's crash: an estimate whose origin is 1e30 (or 1e12) m from the ground truth, or with an
+// extreme resolution, made DrawGrid's cells-per-texel overflow an int and index out of the pooled
+// buffer. Now every such overlay renders (both maps as specks of a huge view) or throws RenderError.
+TEST(Overlay, FarApartMapsAndExtremeResolutionsDoNotCrash) {
+  OccupancyGrid gt(0.05, Pose2{0, 0, 0}, 8, 8);
+  for (int i = 0; i < 8; ++i) gt.at(i, 0) = 1.0f;
+  OverlayOptions o;
+  for (const double x : {1e12, 1e30, 1e300, -1e300}) {
+    OccupancyGrid est = gt;
+    est.origin.x = x;
+    const Image img = RenderOverlay(gt, est, {}, o);
+    EXPECT_GE(img.width, 1) << x;
+    EXPECT_LE(img.width, o.max_side_px + 2 * o.margin_px) << x;
+  }
+  for (const double res : {1e300, 1e-300, 5e-324}) {
+    OccupancyGrid est = gt;
+    est.resolution_m = res;
+    EXPECT_NO_THROW(RenderOverlay(gt, est, {}, o)) << res;
+  }
+  // Maps at -1e308 and 1e308: the view's size overflows to inf, a clean error.
+  OccupancyGrid a = gt, b = gt;
+  a.origin.x = -1e308;
+  b.origin.x = 1e308;
+  EXPECT_THROW(RenderOverlay(a, b, {}, o), RenderError);
+  // A grid alone at a denormal resolution: its view is too small to scale; a clean error too.
+  OccupancyGrid speck = gt;
+  speck.resolution_m = 5e-324;
+  EXPECT_THROW(RenderGrid(speck), RenderError);
+}
+
+// DrawGrid pools at most the whole grid into one texel, whatever the scale.
+TEST(Canvas, GridFarSmallerThanAPixelIsOneTexel) {
+  OccupancyGrid g(1e-4, Pose2{0, 0, 0}, 3, 2);
+  for (float& c : g.cells) c = 1.0f;
+  Canvas c(50, 50);
+  c.SetView(Box(-1e9, -1e9, 1e9, 1e9), 0);
+  EXPECT_NO_THROW(c.DrawGrid(g, GridStyle::OccupiedOnly(colors::kBlack)));
+  EXPECT_NO_THROW(c.DrawCircle({0, 0}, 1e300, colors::kBlack));
+  EXPECT_NO_THROW(c.FillCircle({0, 0}, 1e300, colors::kBlack));
+  EXPECT_NO_THROW(c.DrawLabel({1e300, 0}, "far", colors::kBlack));
+  EXPECT_NO_THROW(c.Read());
+  Bounds inf = Box(0, 0, 1, 1);
+  inf.max.x() = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(c.SetView(inf, 0), RenderError);
+  EXPECT_THROW(Canvas::ForBounds(inf, 10.0), RenderError);
+  g.resolution_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(c.DrawGrid(g), RenderError);
 }
 
 TEST(Scene, GeometryDrawsWallsSolidsPosts) {

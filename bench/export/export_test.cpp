@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <string>
 
 #include "bench/export/map_io.hpp"
 #include "bench/export/trajectory_io.hpp"
@@ -129,6 +131,70 @@ TEST(MapServer, BadInputsGiveClearErrors) {
   OccupancyGrid rotated = SampleGrid();
   rotated.origin.theta = 0.1;
   EXPECT_THROW(SaveMap(rotated, (d / "r").string()), ExportError);
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The fuzzer's maps: an origin of 1e30 (or 1e12) and resolutions of 1e300 or 5e-324 loaded fine and
+// crashed the overlay renderer; now LoadMap names the file, line and key and the accepted range.
+TEST(MapServer, OutOfRangeResolutionAndOriginAreRejected) {
+  const fs::path d = TempDir("range");
+  WriteText(d / "m.pgm", std::string("P5\n2 2\n255\n") + std::string(4, '\xfe'));
+  auto load = [&](const std::string& resolution, const std::string& origin) {
+    WriteText(d / "m.yaml", "image: m.pgm\nresolution: " + resolution + "\norigin: " + origin +
+                                "\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+    return ErrorOf([&] { LoadMap((d / "m.yaml").string()); });
+  };
+  const std::string yaml = (d / "m.yaml").string();
+  EXPECT_EQ(load("0.05", "[-1e7, 1e7, 0]"), "");
+  EXPECT_EQ(load("1e-4", "[0, 0, 0]"), "");
+  EXPECT_EQ(load("1e3", "[0, 0, 0]"), "");
+  for (const char* res : {"1e300", "5e-324", "1e-5", "1000.5"}) {
+    const std::string e = load(res, "[0, 0, 0]");
+    EXPECT_NE(e.find(yaml + ":2:"), std::string::npos) << e;
+    EXPECT_NE(e.find("key 'resolution': expected a resolution from 1e-4 to 1e3 metres per cell"), std::string::npos) << e;
+  }
+  for (const char* origin : {"[1e30, 0.0, 0.0]", "[0, -1e12, 0]", "[10000001, 0, 0]"}) {
+    const std::string e = load("0.05", origin);
+    EXPECT_NE(e.find(yaml + ":3:"), std::string::npos) << e;
+    EXPECT_NE(e.find("key 'origin': expected x and y within [-1e7, 1e7] metres"), std::string::npos) << e;
+  }
+}
+
+// Bytes after the raster: a header height smaller than the data, or garbage (the fuzzer's 8x7 image
+// with an 8th row plus "GARBAGE"). One trailing whitespace byte after P5 and whitespace after P2 are fine.
+TEST(MapServer, PgmTrailingBytesAreAnErrorNamingTheOffset) {
+  const fs::path d = TempDir("trailing");
+  const std::string header = "P5\n8 7\n255\n";  // 11 bytes
+  const std::string raster(56, '\xfe');
+  WriteText(d / "garbage.pgm", header + raster + std::string(8, '\xfe') + "GARBAGE");
+  const std::string e = ErrorOf([&] { ReadPgm((d / "garbage.pgm").string()); });
+  EXPECT_NE(e.find((d / "garbage.pgm").string() + ": byte 67: 15 bytes after the 8x7 image's pixel data"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("expected the file to end"), std::string::npos) << e;
+  WriteText(d / "two_newlines.pgm", header + raster + "\n\n");
+  EXPECT_NE(ErrorOf([&] { ReadPgm((d / "two_newlines.pgm").string()); }).find("byte 68: 1 bytes after"),
+            std::string::npos);
+  WriteText(d / "newline.pgm", header + raster + "\n");
+  EXPECT_EQ(ReadPgm((d / "newline.pgm").string()).height, 7);
+  WriteText(d / "exact.pgm", header + raster);
+  EXPECT_EQ(ReadPgm((d / "exact.pgm").string()).pixels.size(), 56u);
+  WriteText(d / "plain.pgm", "P2\n2 1\n255\n0 255\n\n  \n");
+  EXPECT_EQ(ReadPgm((d / "plain.pgm").string()).width, 2);
+  WriteText(d / "plain_extra.pgm", "P2\n2 1\n255\n0 255 7\n");
+  EXPECT_NE(ErrorOf([&] { ReadPgm((d / "plain_extra.pgm").string()); }).find("byte 17: 2 bytes after the 2x1 image"),
+            std::string::npos);
+  // Through LoadMap the error names the image file.
+  WriteText(d / "m.yaml", "image: garbage.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                          "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  EXPECT_NE(ErrorOf([&] { LoadMap((d / "m.yaml").string()); }).find("garbage.pgm: byte 67"), std::string::npos);
 }
 
 TEST(Octomap, ExportReadsBackWithOccupiedVoxelCount) {

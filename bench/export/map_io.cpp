@@ -51,9 +51,12 @@ OccupancyGrid LoadMap(const std::string& yaml_path, MapMetadata* metadata) {
   MapMetadata m;
   m.image = r.Required<std::string>("image");
   m.resolution_m = r.Required<double>("resolution");
-  r.Expect(m.resolution_m > 0.0 && std::isfinite(m.resolution_m), "resolution", "a positive resolution in metres");
+  r.Expect(m.resolution_m >= kMinMapResolutionM && m.resolution_m <= kMaxMapResolutionM, "resolution",
+           "a resolution from 1e-4 to 1e3 metres per cell");
   const auto origin = r.Required<std::vector<double>>("origin");
   r.Expect(origin.size() == 3, "origin", "[x, y, yaw]");
+  r.Expect(std::abs(origin[0]) <= kMaxMapOriginM && std::abs(origin[1]) <= kMaxMapOriginM, "origin",
+           "x and y within [-1e7, 1e7] metres");
   r.Expect(origin[2] == 0.0, "origin", "yaw 0 (rotated maps are not supported)");
   m.origin = Pose2{origin[0], origin[1], 0.0};
   m.negate = r.Required<int>("negate");

@@ -29,7 +29,8 @@ struct GreyImage {
 // Writes a binary (P5) 8-bit PGM; throws ExportError naming the path on failure.
 void WritePgm(const GreyImage& image, const std::string& path);
 // Reads a P5 (binary) or P2 (ASCII) PGM with maxval <= 255, comments allowed; throws ExportError
-// naming the path, byte offset and what was expected on malformed or truncated input.
+// naming the path, byte offset and what was expected on malformed or truncated input, and on bytes
+// after the image (one whitespace byte after a P5 raster, any whitespace after a P2 one, allowed).
 GreyImage ReadPgm(const std::string& path);
 
 // The fields of a map_server yaml file.
@@ -52,8 +53,15 @@ std::uint8_t TrinaryPixel(float p, double occupied_thresh = 0.65, double free_th
 // requires origin.theta == 0 (throws otherwise).
 void SaveMap(const OccupancyGrid& grid, const std::string& stem, double occupied_thresh = 0.65,
              double free_thresh = 0.196);
-// Reads a map_server yaml (through core/config: unknown/duplicate keys and bad values are errors
-// naming file:line) and its image. Trinary/scale mode give cells 1.0 (occupied), 0.0 (free) or
+// Bounds LoadMap accepts (metres): a resolution from 0.1 mm to 1 km per cell, an origin within
+// ±1e7 m on each axis (about the Earth's radius; map_server maps are local). Keeps every derived
+// extent (origin + size × resolution) far from overflow in the evaluation and rendering code.
+inline constexpr double kMinMapResolutionM = 1e-4;
+inline constexpr double kMaxMapResolutionM = 1e3;
+inline constexpr double kMaxMapOriginM = 1e7;
+
+// Reads a map_server yaml (through core/config: unknown/duplicate keys and bad values, such as a
+// resolution or origin outside the bounds above, are errors naming file:line and the key) and its image. Trinary/scale mode give cells 1.0 (occupied), 0.0 (free) or
 // kUnknown; scale mode gives p itself for the in-between pixels; raw mode gives v/100 for
 // v <= 100 and unknown above. origin yaw must be 0.
 OccupancyGrid LoadMap(const std::string& yaml_path, MapMetadata* metadata = nullptr);

@@ -65,6 +65,11 @@ void WritePgm(const GreyImage& image, const std::string& path) {
   if (n != image.pixels.size() || !closed) throw ExportError(path + ": write failed");
 }
 
+// Trailing data: netpbm defines a PGM file as "a sequence of one or more PGM images ... no data,
+// delimiters, or padding before, after, or between images", and map_server maps are a single image, so
+// anything after the raster is an error — it is what a header whose width or height is smaller than
+// the data looks like. Tolerated: one whitespace byte after a raw (P5) raster (a newline appended by an
+// editor or a careless writer), any whitespace after a plain (P2) raster (its lines end in newlines).
 GreyImage ReadPgm(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ExportError(path + ": cannot open: " + std::strerror(errno));
@@ -99,13 +104,22 @@ GreyImage ReadPgm(const std::string& path) {
       }
       img.pixels[i] = static_cast<std::uint8_t>(maxval == 255 ? v : (v * 255 + maxval / 2) / maxval);
     }
+    cur.pos += n;
+    // At most one whitespace byte (a newline some tools append) may follow the raster.
+    if (cur.pos < data.size() && std::isspace(static_cast<unsigned char>(data[cur.pos]))) ++cur.pos;
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       const long v = cur.Number("a pixel value");
       if (v > maxval) cur.Fail("pixel value " + std::to_string(v) + " exceeds the maximum " + std::to_string(maxval));
       img.pixels[i] = static_cast<std::uint8_t>(maxval == 255 ? v : (v * 255 + maxval / 2) / maxval);
     }
+    // Plain PGM values are whitespace-separated text: any whitespace may end the file.
+    while (cur.pos < data.size() && std::isspace(static_cast<unsigned char>(data[cur.pos]))) ++cur.pos;
   }
+  if (cur.pos < data.size())
+    cur.Fail(std::to_string(data.size() - cur.pos) + " bytes after the " + std::to_string(w) + "x" + std::to_string(h) +
+             " image's pixel data (a header height or width smaller than the data, or trailing garbage); "
+             "expected the file to end");
   return img;
 }
 

@@ -28,3 +28,9 @@ set_tests_properties(cli.SimWithSet PROPERTIES LABELS scenario)
 add_test(NAME cli.BadInputIsAClearError
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_input.sh $<TARGET_FILE:mwf> ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input)
 set_tests_properties(cli.BadInputIsAClearError PROPERTIES LABELS unit)
+
+# `mwf run`'s list of written files, and far-away world coordinates rejected at load time.
+add_test(NAME cli.RunListsItsFilesAndRejectsFarWorlds
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_checks.sh $<TARGET_FILE:mwf>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_run_checks)
+set_tests_properties(cli.RunListsItsFilesAndRejectsFarWorlds PROPERTIES LABELS scenario)

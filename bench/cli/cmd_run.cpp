@@ -95,8 +95,7 @@ void Run(RunArgs& a, CLI::App* c) {
                 f.wrong_person_switches, f.collisions_static + f.collisions_people,
                 f.route_completed ? "completed" : "NOT completed");
   }
-  std::printf("  wrote %s/ (map.pgm map.yaml map.bt trajectory*.tum overlay.png scene.png metrics.json run.yaml%s)\n",
-              run.out_dir.c_str(), run.options.write_bag ? " log.bag" : "");
+  std::printf("  wrote %s/ (%s)\n", run.out_dir.c_str(), mwf::run::RunFolderFiles(run).c_str());
 }
 
 const mwf::cli::Registrar kRun("run", [](CLI::App& app) {

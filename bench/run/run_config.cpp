@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <utility>
 
+#include "bench/eval/geometry_map.hpp"
+#include "bench/export/map_io.hpp"
 #include "bench/run/run_scenario.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/filter/people_filter.hpp"
@@ -67,7 +69,11 @@ ResolvedRun ResolveRun(const RunOptions& options) {
   if (options.drive == Drive::kFollow && !HasLeader(r.scenario))
     throw std::invalid_argument(r.scenario.file + ": --drive follow needs a person with role leader");
   r.out_dir = options.out_dir.empty() ? DefaultOutDir(r) : options.out_dir;
-  MakeRunSlam(r);  // validates the back end's parameters now, before a run folder is made (maps start empty)
+  // Validates the back end's parameters now, before a run folder is made (maps start empty), and
+  // that the exact ground-truth map at its resolution can be made (else the run fails only at its end).
+  if (const std::unique_ptr<slam::Slam> slam = MakeRunSlam(r))
+    eval::GeometryRasterExtent(r.scenario.geometry, slam->Map().resolution_m);
+  if (!options.gt_map_yaml.empty()) exporter::LoadMap(options.gt_map_yaml);  // its errors now, not after the run
   CheckOtherBackEnds(r);
   return r;
 }

@@ -64,7 +64,9 @@ struct ResolvedRun {
 // Loads the scenario, applies options.set to its `parameters` and resolves every module's
 // configuration. Sections of `parameters`: sim, robot, laser, odometry, driver (the simulator),
 // perception, tracker, filter, follow, rbpf, graph, faults; any other key is an error naming it (and
-// the `--set` argument when it came from one).
+// the `--set` argument when it came from one). Also checks, before anything runs, that the exact
+// ground-truth map of the world can be made at the SLAM map's resolution and that options.gt_map_yaml
+// (when given) loads.
 ResolvedRun ResolveRun(const RunOptions& options);
 
 // The resolved run as YAML (run.yaml): options, seed, scenario file, simulator configuration and

@@ -2,10 +2,14 @@
 // recorded in run.yaml, and their errors name the argument before anything runs.
 #include "bench/run/run_config.hpp"
 
+#include "bench/run/run_outputs.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/config/testing/error_of.hpp"
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
 
 namespace mwf::run {
@@ -56,6 +60,37 @@ TEST(RunConfig, SetErrorsNameTheArgument) {
             "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
   EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"rbpf.particles=x"}, "none")); }),
             "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
+}
+
+// The "wrote ..." line of `mwf run` lists what the folder really holds.
+TEST(RunOutputs, FolderFilesFollowTheOptions) {
+  ResolvedRun r;
+  r.options.slam = "rbpf";
+  EXPECT_EQ(RunFolderFiles(r),
+            "map.pgm map.yaml map.bt trajectory.tum trajectory_truth.tum overlay.png scene.png metrics.json run.yaml log.bag");
+  r.options.write_images = false;
+  r.options.write_bag = false;
+  EXPECT_EQ(RunFolderFiles(r), "map.pgm map.yaml map.bt trajectory.tum trajectory_truth.tum metrics.json run.yaml");
+  r.options.slam = "none";
+  r.options.write_images = true;
+  EXPECT_EQ(RunFolderFiles(r), "scene.png metrics.json run.yaml");
+}
+
+// A world within the coordinate bound but too spread out for the exact ground-truth map at the SLAM
+// resolution is rejected by ResolveRun (so by `mwf run --check`), not after the whole run.
+TEST(RunConfig, GroundTruthMapTooLargeIsRejectedBeforeTheRun) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / "mwf_run_config_test_far";
+  std::filesystem::create_directories(d);
+  std::ofstream(d / "room.yaml") << "name: room\nwalls:\n  - closed: true\n    points: [[0, 0], [4, 0], [4, 4], [0, 4], [0, 0]]\n"
+                                    "  - points: [[9e4, 0], [9e4, 1]]\n";
+  std::ofstream(d / "s.yaml") << "world: room.yaml\nduration_s: 0.1\nrobot:\n  type: dingo-d\n  start: [2, 2, 0]\n";
+  RunOptions o;
+  o.scenario_path = (d / "s.yaml").string();
+  const std::string e = ErrorOf<std::invalid_argument>([&] { ResolveRun(o); });
+  EXPECT_NE(e.find((d / "room.yaml").string() + ": the ground-truth map of world 'room' would have"), std::string::npos)
+      << e;
+  o.slam = "none";  // no map, no ground-truth map
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }), "");
 }
 
 }  // namespace

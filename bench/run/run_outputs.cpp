@@ -16,6 +16,22 @@ namespace fs = std::filesystem;
 
 namespace mwf::run {
 
+std::string RunFolderFiles(const ResolvedRun& run) {
+  // The order FinishRunFolder and the recorders write them in (see cmd_run.cpp for scene.png, log.bag).
+  const bool slam = run.options.slam != "none";
+  std::string files;
+  auto add = [&files](const char* f) {
+    if (!files.empty()) files += ' ';
+    files += f;
+  };
+  if (slam) add("map.pgm map.yaml map.bt trajectory.tum trajectory_truth.tum");
+  if (slam && run.options.write_images) add("overlay.png");
+  if (run.options.write_images) add("scene.png");
+  add("metrics.json run.yaml");
+  if (run.options.write_bag) add("log.bag");
+  return files;
+}
+
 std::string BeginRunFolder(const std::string& out_dir) {
   const std::string partial = out_dir + ".partial";
   fs::remove_all(partial);

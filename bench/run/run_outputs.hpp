@@ -25,6 +25,10 @@ struct RunSummary {
   double real_time_factor = 0.0;
 };
 
+// The files a finished run's folder holds, space-separated, as `mwf run` lists them: the map files
+// only with a SLAM back end, the images only with options.write_images, log.bag only with write_bag.
+std::string RunFolderFiles(const ResolvedRun& run);
+
 // Creates `<out>.partial/` (removing a stale one) for the recorders to write into.
 std::string BeginRunFolder(const std::string& out_dir);
 // Evaluates the run and writes the remaining files into `partial_dir`, then renames it to

@@ -1,6 +1,7 @@
 #include "core/slam/graph/graph_slam_config.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,8 @@ void ReadSubmaps(MapReader r, SubmapConfig& c) {
   Read(r, "miss_probability", c.miss_probability, 0.01, 0.4999);
   Read(r, "min_probability", c.min_probability, 0.01, 0.49);
   Read(r, "max_probability", c.max_probability, 0.51, 0.99);
+  Read(r, "max_extent_m", c.max_extent_m, 1.0, 1e5);
+  Read(r, "max_grid_memory_mb", c.max_grid_memory_mb, 1.0, 1e6);
   r.Finish();
 }
 
@@ -115,6 +118,8 @@ GraphSlamConfig LoadGraphSlamConfig(config::MapReader& r) {
   ReadOptimization(r.Child("optimization"), c.optimization);
   Read(r, "map_resolution_m", c.map_resolution_m, 1e-3, 1.0);
   Read(r, "match_interval_s", c.match_interval_s, 0.0, 10.0);
+  Read(r, "odom_jump_m", c.odom_jump_m, 1e-3, 1e6);
+  Read(r, "odom_jump_rad", c.odom_jump_rad, 1e-3, 2 * M_PI);
   r.Finish();
   ValidateGraphSlamConfig(c);
   return c;
@@ -124,11 +129,27 @@ void ValidateGraphSlamConfig(const GraphSlamConfig& c) {
   auto check = [](bool ok, const char* what) {
     if (!ok) throw config::ConfigError(std::string("graph SLAM config: ") + what);
   };
+  // lo <= value <= hi (false for NaN), else an error naming the key and the value.
+  auto range = [](double value, double lo, double hi, const char* key) {
+    if (value >= lo && value <= hi) return;
+    std::ostringstream e;
+    e << "graph SLAM config: " << key << " = " << value << ", expected a value in [" << lo << ", " << hi << "]";
+    throw config::ConfigError(e.str());
+  };
+  const Pose2& mount = c.laser_in_base;
+  if (!std::isfinite(mount.x) || !std::isfinite(mount.y) || !std::isfinite(mount.theta)) {
+    std::ostringstream e;
+    e << "graph SLAM config: laser_in_base = [" << mount.x << ", " << mount.y << ", " << mount.theta
+      << "], expected three finite numbers [x, y, theta]";
+    throw config::ConfigError(e.str());
+  }
   check(c.preprocess.max_range_m > c.preprocess.min_range_m, "preprocess.max_range_m must exceed min_range_m");
   check(c.preprocess.adaptive_min_num_points >= 1, "preprocess.adaptive_min_num_points must be >= 1");
   check(c.preprocess.adaptive_max_length_m > 0, "preprocess.adaptive_max_length_m must be > 0");
-  check(c.submaps.resolution_m > 0 && c.submaps.coarse_resolution_m >= c.submaps.resolution_m,
-        "submaps: 0 < resolution_m <= coarse_resolution_m");
+  range(c.submaps.resolution_m, 1e-3, 1.0, "submaps.resolution_m");
+  range(c.submaps.coarse_resolution_m, c.submaps.resolution_m, 2.0, "submaps.coarse_resolution_m");
+  range(c.submaps.max_extent_m, 1.0, 1e5, "submaps.max_extent_m");
+  range(c.submaps.max_grid_memory_mb, 1.0, 1e6, "submaps.max_grid_memory_mb");
   check(c.submaps.num_range_data >= 1, "submaps.num_range_data must be >= 1");
   check(c.submaps.hit_probability > 0.5 && c.submaps.hit_probability < 1, "submaps.hit_probability in (0.5, 1)");
   check(c.submaps.miss_probability > 0 && c.submaps.miss_probability < 0.5, "submaps.miss_probability in (0, 0.5)");
@@ -139,7 +160,9 @@ void ValidateGraphSlamConfig(const GraphSlamConfig& c) {
   check(c.loop_closure.sample_every_n >= 1, "loop_closure.sample_every_n must be >= 1");
   check(c.ceres_matcher.max_num_iterations >= 1 && c.optimization.max_num_iterations >= 1,
         "max_num_iterations must be >= 1");
-  check(c.map_resolution_m > 0, "map_resolution_m must be > 0");
+  range(c.map_resolution_m, 1e-3, 1.0, "map_resolution_m");
+  range(c.odom_jump_m, 1e-3, 1e6, "odom_jump_m");
+  range(c.odom_jump_rad, 1e-3, 2 * M_PI, "odom_jump_rad");
 }
 
 }  // namespace mwf::slam::graph

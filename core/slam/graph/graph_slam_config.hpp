@@ -36,6 +36,10 @@ struct SubmapConfig {
   double miss_probability = 0.49;
   double min_probability = 0.1;  // cell probabilities are clamped to [min, max]
   double max_probability = 0.9;
+  // Bounds on one submap grid (fine or coarse); growing past either throws GridMemoryError naming
+  // the key, instead of allocating for an implausible pose or range.
+  double max_extent_m = 2000.0;        // side of the grid's bounding box
+  double max_grid_memory_mb = 512.0;   // its cells (2 bytes each): ~320 m square at 0.02 m
 };
 
 // Real-time correlative scan matcher (Olson 2009; Hess et al. Sec. IV-B), run before Ceres.
@@ -100,6 +104,11 @@ struct GraphSlamConfig {
   // the odometry increment from the last matched one. Matching every 40 Hz scan costs 4x the time,
   // and in a featureless corridor each match adds a small slide along it, so fewer matches drift less.
   double match_interval_s = 0.1;
+  // Bad odometry (as RbpfConfig's): a step between two scans longer than odom_jump_m or turning more
+  // than odom_jump_rad is a jump; it and missing (non-finite) odometry are replaced by zero motion
+  // and the scan is matched at once, so the scan matcher alone places it.
+  double odom_jump_m = 3.0;
+  double odom_jump_rad = 2.0;
 };
 
 // Reads a GraphSlamConfig from a mapping (keys as the struct fields, nested mappings `preprocess`,
@@ -107,7 +116,9 @@ struct GraphSlamConfig {
 // `laser_in_base: [x, y, theta]`), starting from the defaults; throws ConfigError on bad values.
 GraphSlamConfig LoadGraphSlamConfig(config::MapReader& reader);
 
-// Throws ConfigError (without a file position) when a value is out of its allowed range.
+// Throws ConfigError (without a file position) naming the key, its value and the allowed range when
+// a value is out of it. The one check of a final config: LoadGraphSlamConfig, the command line's
+// overrides (--resolution, --laser-pose) and the GraphSlam constructor all call it.
 void ValidateGraphSlamConfig(const GraphSlamConfig& config);
 
 }  // namespace mwf::slam::graph

@@ -6,9 +6,22 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace mwf::slam::graph {
+
+// Thrown when a grid would grow past its bounds (GridLimits); the message names the config key.
+class GridMemoryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bounds on one grid's growth (SubmapConfig::max_extent_m and max_grid_memory_mb).
+struct GridLimits {
+  double max_extent_m = 2000.0;       // side of the grid's bounding box
+  double max_memory_mb = 512.0;       // its cells, 2 bytes each
+};
 
 // Lookup table that maps a cell value to its value after one odds update.
 using UpdateTable = std::vector<std::uint16_t>;
@@ -19,7 +32,7 @@ class ProbabilityGrid {
   static constexpr std::uint16_t kMaxValue = 32767;
   static constexpr std::uint16_t kUpdateMarker = 32768;
 
-  ProbabilityGrid(double resolution_m, double min_probability, double max_probability);
+  ProbabilityGrid(double resolution_m, double min_probability, double max_probability, const GridLimits& limits = {});
 
   double resolution() const { return resolution_m_; }
   // Lower-left corner of cell (0, 0) in the submap frame.
@@ -29,12 +42,17 @@ class ProbabilityGrid {
   double min_probability() const { return min_p_; }
   double max_probability() const { return max_p_; }
 
-  // Index of the cell containing `p` (submap frame); may lie outside the grid.
+  // Index of the cell containing `p` (submap frame); may lie outside the grid. Coordinates are
+  // clamped to ±kMaxCellIndex (a non-finite one to -kMaxCellIndex), so any point gives a valid
+  // index and index arithmetic within ±kMaxCellIndex cannot overflow.
+  static constexpr int kMaxCellIndex = 1 << 29;
   Eigen::Vector2i CellIndex(const Eigen::Vector2d& p) const;
   bool Contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
   // Centre of cell (ix, iy) in the submap frame.
   Eigen::Vector2d CellCenter(int ix, int iy) const;
-  // Grows the grid (keeping its contents) so the box [lo, hi] lies inside it, with a margin.
+  // Grows the grid (keeping its contents) so the box [lo, hi] lies inside it, with a margin. Throws
+  // GridMemoryError (naming submaps.max_extent_m or submaps.max_grid_memory_mb) when the grown grid
+  // would pass its limits or a corner is not finite; the grid is unchanged then.
   void GrowToInclude(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
 
   // Raw value of a cell (kUnknown outside the grid).
@@ -69,6 +87,7 @@ class ProbabilityGrid {
 
   double resolution_m_;
   double min_p_, max_p_;
+  GridLimits limits_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   int width_ = 0, height_ = 0;
   std::vector<std::uint16_t> cells_;

@@ -18,6 +18,15 @@ struct CostGrid {
   void GetValue(int row, int col, double* f) const { *f = 1.0 - grid->Probability(col, row); }
 };
 
+// `v` limited to [lo, hi] (NaN to lo). Past the grid's border plus the interpolator's 2-cell
+// support every sample reads the same outside value, so the limit changes no cost or gradient; it
+// keeps the interpolator's int cell index from overflowing for a far (or non-finite) pose.
+template <class T>
+T ClampCellCoordinate(const T& v, double lo, double hi) {
+  if (v >= T(lo) && v <= T(hi)) return v;
+  return T(v > T(hi) ? hi : lo);
+}
+
 struct OccupiedSpaceCost {
   OccupiedSpaceCost(const ProbabilityGrid& grid, const PointCloud& points, double weight)
       : adapter{&grid}, interpolator(adapter), points_(points), weight_(weight) {}
@@ -27,11 +36,14 @@ struct OccupiedSpaceCost {
     const T c = cos(pose[2]), s = sin(pose[2]);
     const double inv = 1.0 / adapter.grid->resolution();
     const double ox = adapter.grid->origin().x(), oy = adapter.grid->origin().y();
+    constexpr double kOutside = 3.0;  // cells beyond the border where the cost is constant
+    const double max_row = adapter.grid->height() + kOutside, max_col = adapter.grid->width() + kOutside;
     for (std::size_t i = 0; i < points_.size(); ++i) {
       const T x = c * points_[i].x() - s * points_[i].y() + pose[0];
       const T y = s * points_[i].x() + c * points_[i].y() + pose[1];
       // Cell centres are at integer (row, col): shift by half a cell.
-      interpolator.Evaluate((y - oy) * inv - 0.5, (x - ox) * inv - 0.5, &residual[i]);
+      interpolator.Evaluate(ClampCellCoordinate(T((y - oy) * inv - 0.5), -kOutside, max_row),
+                            ClampCellCoordinate(T((x - ox) * inv - 0.5), -kOutside, max_col), &residual[i]);
       residual[i] *= weight_;
     }
     return true;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/slam/graph/testing/grids.hpp"
 
 namespace mwf::slam::graph {
@@ -75,6 +77,29 @@ TEST(GraphScanMatching, RealTimeCorrelativeRecoversLargerOffset) {
   EXPECT_NEAR(r.x, truth.x, 0.005);
   EXPECT_NEAR(r.y, truth.y, 0.005);
   EXPECT_NEAR(r.theta, truth.theta, 0.002);
+}
+
+TEST(GraphScanMatching, FarOrNonFinitePoseReadsNoCellOutsideTheGrid) {
+  // An odometry jump puts the prediction far from the submap: every matcher must read only cells
+  // inside the grid (no int overflow of a cell index) and return a finite pose or the initial one.
+  const auto walls = IrregularRoom();
+  const ProbabilityGrid grid = WallGrid(walls, {-0.5, -0.5}, {6.5, 4.5}, 0.05, 0.05);
+  const PointCloud points = ScanPoints(walls, Pose2{2.2, 1.9, 0.3}, 180, 2 * M_PI);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Pose2& far : {Pose2{1e9, 0, 0}, Pose2{-3e6, 2e10, 1.0}, Pose2{1e300, -1e300, 0}, Pose2{nan, 0, 0}}) {
+    EXPECT_NEAR(ScoreMatch(grid, points, far), 0.1, 1e-9);  // every point in an unknown cell
+    const Pose2 r = CeresMatch(grid, points, far, far, CeresMatcherConfig{});
+    EXPECT_TRUE((std::isfinite(r.x) && std::isfinite(r.y)) || (std::isnan(far.x) && std::isnan(r.x)));
+    const MatchResult m = RealTimeCorrelativeMatch(grid, points, far, RealTimeMatcherConfig{});
+    EXPECT_LE(m.score, 0.1 + 1e-6);
+  }
+  // Near the border the cost is unchanged: a match just outside still pulls the pose in.
+  CeresMatcherConfig c;
+  c.translation_weight = 0.0;
+  c.rotation_weight = 0.0;
+  const Pose2 initial{2.2 + 0.04, 1.9 - 0.03, 0.3};
+  const Pose2 r = CeresMatch(grid, points, initial, initial, c);
+  EXPECT_NEAR(r.x, 2.2, 0.01);
 }
 
 TEST(GraphScanMatching, AngularStepFromFarthestPoint) {

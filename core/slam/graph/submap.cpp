@@ -38,8 +38,9 @@ void InsertRangeData(const RangeData& data, const UpdateTable& hit_table, const 
 
 Submap::Submap(const Pose2& local_pose_in, const SubmapConfig& c)
     : local_pose(local_pose_in),
-      fine(c.resolution_m, c.min_probability, c.max_probability),
-      coarse(c.coarse_resolution_m, c.min_probability, c.max_probability) {}
+      fine(c.resolution_m, c.min_probability, c.max_probability, GridLimits{c.max_extent_m, c.max_grid_memory_mb}),
+      coarse(c.coarse_resolution_m, c.min_probability, c.max_probability,
+             GridLimits{c.max_extent_m, c.max_grid_memory_mb}) {}
 
 ActiveSubmaps::ActiveSubmaps(const SubmapConfig& config) : config_(config) {
   const ProbabilityGrid probe(config.resolution_m, config.min_probability, config.max_probability);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <string>
+
 namespace mwf::slam::graph {
 namespace {
 
@@ -60,6 +63,58 @@ TEST(GraphSubmap, GrowKeepsContents) {
   EXPECT_NEAR(g.Probability(c2.x(), c2.y()), 0.7, 1e-4);
   EXPECT_TRUE(g.Contains(g.CellIndex({-10, -10}).x(), g.CellIndex({-10, -10}).y()));
   EXPECT_TRUE(g.Contains(g.CellIndex({10, 12}).x(), g.CellIndex({10, 12}).y()));
+}
+
+// The message of g.GrowToInclude(lo, hi) ("" when it grows).
+std::string GrowthErrorOf(ProbabilityGrid& g, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  try {
+    g.GrowToInclude(lo, hi);
+  } catch (const GridMemoryError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GraphSubmap, GrowthPastTheBoundsNamesTheKeyAndKeepsTheGrid) {
+  ProbabilityGrid g(0.1, 0.1, 0.9, GridLimits{100.0, 1.0});
+  g.GrowToInclude({0, 0}, {10, 10});  // 140 × 140 cells with the 2 m margins: 38 KB
+  const int w = g.width(), h = g.height();
+  const Eigen::Vector2d origin = g.origin();
+  // A far point (an odometry jump, a wrong mount), past the 100 m extent; no int overflow at 1e9 m.
+  for (const double far : {150.0, 1e9, 1e300}) {
+    EXPECT_NE(GrowthErrorOf(g, {0, 0}, {far, 0}).find("beyond submaps.max_extent_m = 100 m"), std::string::npos) << far;
+    EXPECT_NE(GrowthErrorOf(g, {-far, -far}, {0, 0}).find("submaps.max_extent_m"), std::string::npos) << far;
+  }
+  // 90 m square at 0.1 m: within the extent, but 941² cells = 1.7 MB, past the 1 MB bound.
+  EXPECT_NE(GrowthErrorOf(g, {-40, -40}, {50, 50}).find("beyond submaps.max_grid_memory_mb = 1 MB"), std::string::npos)
+      << GrowthErrorOf(g, {-40, -40}, {50, 50});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(GrowthErrorOf(g, {nan, 0}, {1, 1}).find("non-finite"), std::string::npos);
+  EXPECT_EQ(g.width(), w);
+  EXPECT_EQ(g.height(), h);
+  EXPECT_EQ(g.origin(), origin);
+  EXPECT_EQ(GrowthErrorOf(g, {-20, -20}, {30, 30}), "");  // 540² cells: 0.56 MB
+  // Cell indices of far or non-finite points are clamped: outside the grid, never an overflow.
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1e300, 0), Eigen::Vector2d(-1e300, 1e12), Eigen::Vector2d(nan, nan)}) {
+    const Eigen::Vector2i c = g.CellIndex(p);
+    EXPECT_FALSE(g.Contains(c.x(), c.y()));
+    EXPECT_LE(std::abs(c.x()), ProbabilityGrid::kMaxCellIndex);
+    EXPECT_EQ(g.Probability(c.x(), c.y()), 0.1);
+  }
+}
+
+TEST(GraphSubmap, SubmapGridsTakeTheConfiguredBounds) {
+  SubmapConfig c;
+  c.max_extent_m = 50.0;
+  ActiveSubmaps a(c);
+  // A return 80 m away (a mount or range far off): a clear error naming the key, not a 6 GB grid.
+  RangeData d{{0, 0}, {{80, 0}}, {}};
+  try {
+    a.Insert(d);
+    ADD_FAILURE() << "expected GridMemoryError";
+  } catch (const GridMemoryError& e) {
+    EXPECT_NE(std::string(e.what()).find("submaps.max_extent_m = 50"), std::string::npos) << e.what();
+  }
 }
 
 TEST(GraphSubmap, TwoActiveSubmapsOlderFinishedAtTwiceTheSize) {

@@ -3,15 +3,27 @@
 #include <cmath>
 
 namespace mwf::slam::graph {
+namespace {
 
-GraphSlam::GraphSlam(const GraphSlamConfig& config) : config_(config), local_(config), pose_graph_(config) {
+// The config, checked before any member is built from it.
+const GraphSlamConfig& Validated(const GraphSlamConfig& config) {
   ValidateGraphSlamConfig(config);
+  return config;
 }
 
+}  // namespace
+
+GraphSlam::GraphSlam(const GraphSlamConfig& config) : config_(Validated(config)), local_(config), pose_graph_(config) {}
+
 void GraphSlam::AddScan(const LaserScan& scan, const Odometry& odom) {
+  if (CheckScanConsistency(scan) || !std::isfinite(scan.stamp_s) || (have_stamp_ && scan.stamp_s < last_stamp_s_)) {
+    ++scans_skipped_;
+    return;
+  }
   const bool finite_odom = std::isfinite(odom.pose.x) && std::isfinite(odom.pose.y) && std::isfinite(odom.pose.theta);
-  if (CheckScanConsistency(scan) || !std::isfinite(scan.stamp_s) || !finite_odom ||
-      (have_stamp_ && scan.stamp_s < last_stamp_s_)) {
+  if (!finite_odom && scans_.empty()) {
+    // The local frame starts at the first odometry pose: scans before it are dropped.
+    ++odom_missing_;
     ++scans_skipped_;
     return;
   }
@@ -21,6 +33,8 @@ void GraphSlam::AddScan(const LaserScan& scan, const Odometry& odom) {
   LocalTrajectoryBuilder::Result r = local_.AddRangeData(scan.stamp_s, data, odom.pose);
   if (r.matched) ++scans_matched_;
   if (r.match_rejected) ++local_matches_rejected_;
+  if (r.odom_missing) ++odom_missing_;
+  if (r.odom_jump) ++odom_jumps_;
   int node = scans_.empty() ? -1 : scans_.back().node;
   if (r.inserted) {
     node = pose_graph_.AddNode(scan.stamp_s, r.local_pose, std::move(r.matching_points), r.insertion, local_.submaps());
@@ -54,6 +68,8 @@ SlamStats GraphSlam::Stats() const {
               {"scans_skipped", static_cast<double>(scans_skipped_)},
               {"scans_matched", static_cast<double>(scans_matched_)},
               {"local_matches_rejected_low_score", static_cast<double>(local_matches_rejected_)},
+              {"odom_missing", static_cast<double>(odom_missing_)},
+              {"odom_jumps", static_cast<double>(odom_jumps_)},
               {"nodes", static_cast<double>(pose_graph_.num_nodes())},
               {"submaps", static_cast<double>(pose_graph_.num_submaps())},
               {"loop_closure_searches", static_cast<double>(c.loop_closure_searches)},

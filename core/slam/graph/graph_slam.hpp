@@ -13,6 +13,8 @@
 
 namespace mwf::slam::graph {
 
+// Scans that are inconsistent, have a non-finite stamp or go back in time are skipped (counted as
+// scans_skipped); odometry jumps and missing odometry are handled by LocalTrajectoryBuilder.
 class GraphSlam final : public Slam {
  public:
   // Validates the config (throws config::ConfigError when out of range).
@@ -45,6 +47,8 @@ class GraphSlam final : public Slam {
   int scans_skipped_ = 0;
   int scans_matched_ = 0;
   int local_matches_rejected_ = 0;
+  int odom_missing_ = 0;  // scans with non-finite odometry (dropped before the first odometry pose)
+  int odom_jumps_ = 0;    // odometry steps beyond odom_jump_m / odom_jump_rad
 };
 
 }  // namespace mwf::slam::graph

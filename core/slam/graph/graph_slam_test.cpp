@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/slam/graph/testing/ate.hpp"
 #include "core/slam/graph/testing/ray_caster.hpp"
 #include "core/types/rng.hpp"
@@ -182,6 +184,70 @@ TEST(GraphSlam, BadScansAreSkippedAndCounted) {
   EXPECT_EQ(Stat(slam.Stats(), "scans_skipped"), 2);
   EXPECT_EQ(slam.Trajectory().size(), 1u);
   EXPECT_EQ(slam.Name(), "graph");
+}
+
+TEST(GraphSlam, OdometryJumpIsCountedAndThePoseRecovered) {
+  // Exact odometry that is re-based by a glitch at scan 40 (1000 km away, turned by 1 rad: the steps
+  // after it are right again) and missing for scans 60 and 61; 10 Hz scans, all matched. The jump
+  // and the gap are zero motion for the scan matcher, which finds the 0.1 m steps; the pose stays
+  // on the truth and no grid grows toward the jumped odometry.
+  const auto world = RingWorld();
+  const std::vector<Pose2> path = RingPath(0.15);
+  ASSERT_GT(path.size(), 80u);
+  GraphSlam slam(TestConfig());
+  const Pose2 glitch{1e6, -3e5, 1.0};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    Pose2 odom = i >= 40 ? glitch * path[i] : path[i];
+    if (i == 60 || i == 61) odom = Pose2{nan, nan, nan};
+    const LaserScan scan = testing::MakeScan(world, path[i], 360, 1.5 * M_PI, 30.0, 0.1 * static_cast<double>(i));
+    slam.AddScan(scan, Odometry{scan.stamp_s, odom, {}});
+  }
+  slam.Finish();
+  const SlamStats stats = slam.Stats();
+  EXPECT_EQ(Stat(stats, "odom_jumps"), 1);
+  EXPECT_EQ(Stat(stats, "odom_missing"), 2);
+  EXPECT_EQ(Stat(stats, "scans_skipped"), 0);
+  const std::vector<StampedPose> estimate = slam.Trajectory();
+  ASSERT_EQ(estimate.size(), path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Pose2 e = Between(path[i], estimate[i].pose);
+    EXPECT_LT(std::hypot(e.x, e.y), 0.05) << i;
+    EXPECT_LT(std::abs(e.theta), 0.02) << i;
+  }
+  const OccupancyGrid map = slam.Map();
+  EXPECT_LT(map.width * map.resolution_m, 100.0);
+}
+
+TEST(GraphSlam, OdometryJumpCrashFuzzCase) {
+  // mwf slam on two scans, the second with odometry x = 1e9 (found by fuzzing): crashed in the
+  // interpolator or allocated without bound; now a counted jump at the first scan's pose.
+  GraphSlam slam(TestConfig());
+  const auto world = RingWorld();
+  double stamp = 0.0;
+  for (const double x : {0.0, 1e9, 3e6, -1e300}) {
+    stamp += 1.0;
+    const LaserScan scan = testing::MakeScan(world, Pose2{1.5, 1.5, 0}, 360, 1.5 * M_PI, 30.0, stamp);
+    slam.AddScan(scan, Odometry{stamp, Pose2{x, 0, 0}, {}});
+  }
+  slam.Finish();
+  EXPECT_EQ(Stat(slam.Stats(), "odom_jumps"), 3);
+  for (const StampedPose& p : slam.Trajectory()) EXPECT_LT(std::hypot(p.pose.x, p.pose.y), 0.05);
+}
+
+TEST(GraphSlam, OdometryMissingBeforeTheFirstScanIsSkipped) {
+  // The local frame starts at the first odometry pose: earlier scans are dropped and counted.
+  GraphSlam slam(TestConfig());
+  const auto world = RingWorld();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const LaserScan a = testing::MakeScan(world, Pose2{1.5, 1.5, 0}, 360, 1.5 * M_PI, 30.0, 1.0);
+  slam.AddScan(a, Odometry{1.0, Pose2{nan, 0, 0}, {}});
+  const LaserScan b = testing::MakeScan(world, Pose2{1.5, 1.5, 0}, 360, 1.5 * M_PI, 30.0, 1.1);
+  slam.AddScan(b, Odometry{1.1, Pose2{1.5, 1.5, 0}, {}});
+  EXPECT_EQ(Stat(slam.Stats(), "odom_missing"), 1);
+  EXPECT_EQ(Stat(slam.Stats(), "scans_skipped"), 1);
+  ASSERT_EQ(slam.Trajectory().size(), 1u);
+  EXPECT_EQ(slam.Trajectory().front().pose.x, 1.5);
 }
 
 }  // namespace

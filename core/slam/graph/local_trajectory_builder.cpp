@@ -21,11 +21,29 @@ LocalTrajectoryBuilder::Result LocalTrajectoryBuilder::AddRangeData(double stamp
                                                                     const Pose2& odom_pose) {
   Result result;
   // Predict from the odometry increment; the local frame starts at the first odometry pose.
-  const Pose2 prediction = last_local_ ? *last_local_ * Between(*last_odom_, odom_pose) : odom_pose;
+  const bool odom_finite = std::isfinite(odom_pose.x) && std::isfinite(odom_pose.y) && std::isfinite(odom_pose.theta);
+  Pose2 prediction;
+  if (!odom_finite) {
+    result.odom_missing = true;
+    prediction = last_local_.value_or(Pose2{});
+  } else if (!last_local_) {
+    prediction = odom_pose;
+  } else if (!last_odom_) {
+    prediction = *last_local_;  // odometry starts after the first scans: nothing to take a step from
+  } else {
+    // The step is applied to the pose of the scan it starts from (the last with odometry).
+    const Pose2 step = Between(*last_odom_, odom_pose);
+    // Written so that a non-finite step (overflow) counts as a jump.
+    const bool plausible =
+        std::hypot(step.x, step.y) <= config_.odom_jump_m && std::abs(step.theta) <= config_.odom_jump_rad;
+    result.odom_jump = !plausible;
+    prediction = plausible ? *local_at_last_odom_ * step : *last_local_;
+  }
+  const bool bad_odom = result.odom_missing || result.odom_jump;
   constexpr double kStampTolerance = 1e-6;  // a 40 Hz stamp sequence matches every 4th scan at 0.1 s
-  if (last_match_stamp_s_ && stamp_s - *last_match_stamp_s_ < config_.match_interval_s - kStampTolerance) {
+  if (!bad_odom && last_match_stamp_s_ && stamp_s - *last_match_stamp_s_ < config_.match_interval_s - kStampTolerance) {
     // Between matches: placed by odometry, not inserted (the next matched scan carries on from here).
-    last_local_ = prediction;
+    last_local_ = local_at_last_odom_ = prediction;
     last_odom_ = odom_pose;
     result.local_pose = prediction;
     return result;
@@ -46,8 +64,10 @@ LocalTrajectoryBuilder::Result LocalTrajectoryBuilder::AddRangeData(double stamp
     }
     // Coarse then fine refinement; as in Cartographer the translation is regularised toward the
     // odometry prediction (what keeps a featureless corridor sane), the rotation toward the
-    // correlative result.
-    const Pose2 target{predicted_in_submap.x, predicted_in_submap.y, estimate.theta};
+    // correlative result. After a jump or missing odometry the prediction is only the last pose, so
+    // both are regularised toward the correlative result.
+    const Pose2 target =
+        bad_odom ? estimate : Pose2{predicted_in_submap.x, predicted_in_submap.y, estimate.theta};
     estimate = CeresMatch(matching->coarse, points, target, estimate, config_.ceres_matcher);
     estimate = CeresMatch(matching->fine, points, target, estimate, config_.ceres_matcher);
     result.matched = true;
@@ -59,7 +79,10 @@ LocalTrajectoryBuilder::Result LocalTrajectoryBuilder::AddRangeData(double stamp
     }
   }
   last_local_ = pose;
-  last_odom_ = odom_pose;
+  if (odom_finite) {
+    last_odom_ = odom_pose;
+    local_at_last_odom_ = pose;
+  }
   result.local_pose = pose;
   if (!MotionFilterPasses(stamp_s, pose)) return result;
   last_inserted_pose_ = pose;

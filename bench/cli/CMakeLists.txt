@@ -34,3 +34,9 @@ add_test(NAME cli.RunListsItsFilesAndRejectsFarWorlds
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_checks.sh $<TARGET_FILE:mwf>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_checks)
 set_tests_properties(cli.RunListsItsFilesAndRejectsFarWorlds PROPERTIES LABELS scenario)
+
+# The graph back end on fuzzed command lines and logs, and a run too short to map (no data needed).
+add_test(NAME cli.GraphBackendRobustness
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/graph_robustness.sh $<TARGET_FILE:mwf> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_graph_robustness)
+set_tests_properties(cli.GraphBackendRobustness PROPERTIES LABELS scenario)

@@ -84,6 +84,7 @@ void Run(RunArgs& a, CLI::App* c) {
   if (s.adnn_exact_cm >= 0)
     std::printf("  map ADNN vs exact geometry: %.2f cm (reverse %.2f cm)\n", s.adnn_exact_cm, s.adnn_exact_rev_cm);
   if (s.adnn_gt_cm >= 0) std::printf("  map ADNN vs no-people map: %.2f cm (reverse %.2f cm)\n", s.adnn_gt_cm, s.adnn_gt_rev_cm);
+  if (!s.map_note.empty()) std::printf("  map ADNN: not computed, %s\n", s.map_note.c_str());
   if (s.ate_rmse_m >= 0) std::printf("  trajectory ATE (RMSE): %.3f m (odometry alone %.3f m)\n", s.ate_rmse_m, s.odom_ate_rmse_m);
   std::printf("  people filter: precision %.3f, recall %.3f; tracking MOTA %.3f\n", s.filter_precision, s.filter_recall,
               s.mota);

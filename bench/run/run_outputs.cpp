@@ -87,25 +87,33 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
     // Exact map: the world geometry's surfaces that a laser in the robot's free space can see.
     const OccupancyGrid exact = eval::VisibleSurfaces(eval::RasterizeGeometry(run.scenario.geometry, est.resolution_m),
                                                       result.start_in_world.Translation());
-    // The SLAM map frame is the odometry frame, which starts at the robot's true start pose: that
-    // pose is the natural ICP start besides PCA's guesses (near-square rooms have ambiguous axes).
-    eval::AdnnConfig ac;
-    ac.extra_starts = {result.start_in_world};
-    const eval::AdnnResult a = eval::ComputeAdnn(exact, est, ac);
-    sum.adnn_exact_cm = a.gt_to_est_m * 100.0;
-    sum.adnn_exact_rev_cm = a.est_to_gt_m * 100.0;
-    m << "  \"adnn_exact\": " << eval::AdnnToJson(a) << ",\n";
     const OccupancyGrid* overlay_gt = &exact;
-    Pose2 overlay_tf = a.est_to_gt;
+    Pose2 overlay_tf;
     OccupancyGrid gt_map;
-    if (!run.options.gt_map_yaml.empty()) {
-      gt_map = exporter::LoadMap(run.options.gt_map_yaml);
-      const eval::AdnnResult g = eval::ComputeAdnn(gt_map, est);
-      sum.adnn_gt_cm = g.gt_to_est_m * 100.0;
-      sum.adnn_gt_rev_cm = g.est_to_gt_m * 100.0;
-      m << "  \"adnn_no_people\": " << eval::AdnnToJson(g) << ", \"gt_map\": \"" << run.options.gt_map_yaml << "\",\n";
-      overlay_gt = &gt_map;
-      overlay_tf = g.est_to_gt;
+    if (eval::OccupiedPoints(est).empty()) {
+      // A short run: the back end has not mapped a wall yet (the graph back end's cells need a few
+      // hits to pass the occupied threshold). No map metric, but the run's other results stand.
+      sum.map_note = "the SLAM map has no occupied cells yet (the run is too short for the back end to map a wall)";
+      m << "  \"adnn_exact\": null, \"adnn_note\": \"" << sum.map_note << "\",\n";
+    } else {
+      // The SLAM map frame is the odometry frame, which starts at the robot's true start pose: that
+      // pose is the natural ICP start besides PCA's guesses (near-square rooms have ambiguous axes).
+      eval::AdnnConfig ac;
+      ac.extra_starts = {result.start_in_world};
+      const eval::AdnnResult a = eval::ComputeAdnn(exact, est, ac);
+      sum.adnn_exact_cm = a.gt_to_est_m * 100.0;
+      sum.adnn_exact_rev_cm = a.est_to_gt_m * 100.0;
+      m << "  \"adnn_exact\": " << eval::AdnnToJson(a) << ",\n";
+      overlay_tf = a.est_to_gt;
+      if (!run.options.gt_map_yaml.empty()) {
+        gt_map = exporter::LoadMap(run.options.gt_map_yaml);
+        const eval::AdnnResult g = eval::ComputeAdnn(gt_map, est);
+        sum.adnn_gt_cm = g.gt_to_est_m * 100.0;
+        sum.adnn_gt_rev_cm = g.est_to_gt_m * 100.0;
+        m << "  \"adnn_no_people\": " << eval::AdnnToJson(g) << ", \"gt_map\": \"" << run.options.gt_map_yaml << "\",\n";
+        overlay_gt = &gt_map;
+        overlay_tf = g.est_to_gt;
+      }
     }
     // Trajectory error against the truth (both in the map frame).
     if (traj.size() >= 2) {

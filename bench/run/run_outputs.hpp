@@ -17,6 +17,7 @@ struct RunSummary {
   double adnn_exact_rev_cm = -1.0;  // est → gt
   double adnn_gt_cm = -1.0;         // vs the no-people run's map (the paper's), when given
   double adnn_gt_rev_cm = -1.0;
+  std::string map_note;             // why the map metrics are missing ("" when computed)
   double ate_rmse_m = -1.0;
   double odom_ate_rmse_m = -1.0;  // dead reckoning alone, for comparison
   double filter_precision = 0.0, filter_recall = 0.0;

@@ -35,25 +35,29 @@ RelocalizationResult Relocalize(const ScanMatcher& matcher, const grid::LogOddsG
   // One level of the search: the poses within ±half_xy, ±half_theta of each centre, on a grid whose
   // step is the reach of the widened kernel (at most 10 cells, the matcher's bound) and whose θ step
   // moves an end point at the median range by about as much (farther ones move more; the next level
-  // and the final climb correct that). Returns the `keep` best (score, pose), best first.
+  // and the final climb correct that). Keeps the `keep` best (score, pose), best first.
   using Scored = std::pair<double, Pose2>;
+  struct Level {
+    std::vector<Scored> best;
+    double reach_m = 0.0, step_theta = 0.0;
+  };
   auto level = [&](const std::vector<Pose2>& centres, double reach_wanted_m, double half_xy, double half_theta,
-                   std::size_t keep, double* step_theta_out) {
+                   std::size_t keep) {
     MatcherConfig wide = matcher.config();
     wide.kernel_size = std::clamp(static_cast<int>(std::ceil(reach_wanted_m / res)), 1, 10);
-    const double reach_m = wide.kernel_size * res;
-    wide.sigma = reach_m * reach_m;
+    Level out;
+    out.reach_m = wide.kernel_size * res;
+    wide.sigma = out.reach_m * out.reach_m;
     const ScanMatcher coarse(wide);
-    const double step_theta = std::clamp(reach_m / median_range_m, 0.01, 0.2);
-    *step_theta_out = step_theta;
-    const int nxy = static_cast<int>(std::ceil(half_xy / reach_m));
-    const int nth = static_cast<int>(std::ceil(std::clamp(half_theta, 0.0, M_PI) / step_theta));
-    std::vector<Scored> best;
+    out.step_theta = std::clamp(out.reach_m / median_range_m, 0.01, 0.2);
+    const int nxy = static_cast<int>(std::ceil(half_xy / out.reach_m));
+    const int nth = static_cast<int>(std::ceil(std::clamp(half_theta, 0.0, M_PI) / out.step_theta));
+    std::vector<Scored>& best = out.best;
     for (const Pose2& c : centres)
       for (int k = -nth; k <= nth; ++k)
         for (int j = -nxy; j <= nxy; ++j)
           for (int i = -nxy; i <= nxy; ++i) {
-            const Pose2 p{c.x + i * reach_m, c.y + j * reach_m, WrapAngle(c.theta + k * step_theta)};
+            const Pose2 p{c.x + i * out.reach_m, c.y + j * out.reach_m, WrapAngle(c.theta + k * out.step_theta)};
             const double s = coarse.Score(map, p, sparse);
             ++r.grid_evaluations;
             if (best.size() == keep && s <= best.back().first) continue;
@@ -63,18 +67,14 @@ RelocalizationResult Relocalize(const ScanMatcher& matcher, const grid::LogOddsG
             best.insert(at, {s, p});
             if (best.size() > keep) best.pop_back();
           }
-    return best;
+    return out;
   };
   // Two levels: a grid of 3 steps over the whole window, then a grid of one step around each of its
-  // best poses.
-  double step_theta_1 = 0.0, step_theta_2 = 0.0;
-  const std::vector<Scored> first =
-      level({guess}, 3.0 * window.step_xy_m, window.half_xy_m, window.half_theta_rad, kFirstLevelKept, &step_theta_1);
+  // best poses, over one step of the first.
+  const Level first = level({guess}, 3.0 * window.step_xy_m, window.half_xy_m, window.half_theta_rad, kFirstLevelKept);
   std::vector<Pose2> centres;
-  for (const Scored& c : first) centres.push_back(c.second);
-  const double reach_1 = std::clamp(std::ceil(3.0 * window.step_xy_m / res), 1.0, 10.0) * res;
-  const std::vector<Scored> second = level(centres, window.step_xy_m, reach_1, step_theta_1, 1, &step_theta_2);
-  const Pose2 best = second.front().second;
+  for (const Scored& c : first.best) centres.push_back(c.second);
+  const Pose2 best = level(centres, window.step_xy_m, first.reach_m, first.step_theta, 1).best.front().second;
   const MatchResult refined = matcher.Optimize(map, best, beams);
   if (refined.score > r.score) {
     r.laser_pose = refined.laser_pose;

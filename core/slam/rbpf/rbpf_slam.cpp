@@ -117,6 +117,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
         delta = Pose2{};
         pending_extra_xy_ = std::hypot(pending_extra_xy_, config_.jump_sigma_xy_m);
         pending_extra_theta_ = std::hypot(pending_extra_theta_, config_.jump_sigma_theta_rad);
+        pending_jump_ = true;
         force_update_ = true;
       }
     }
@@ -140,6 +141,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
     ++counters_.processed;
     force_update_ = false;
     pending_extra_xy_ = pending_extra_theta_ = 0.0;
+    pending_jump_ = false;
     AppendPaths(scan.stamp_s);
     return;
   }
@@ -154,10 +156,11 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
       angular_since_update_ >= config_.angular_update_rad ||
       (config_.temporal_update_s >= 0 && scan.stamp_s - last_processed_stamp_s_ > config_.temporal_update_s)) {
     last_processed_stamp_s_ = scan.stamp_s;
-    ProcessScan(PrepareBeams(scan), pending_extra_xy_, pending_extra_theta_);
+    ProcessScan(PrepareBeams(scan), pending_extra_xy_, pending_extra_theta_, pending_jump_);
     motion_since_update_ = Pose2{};
     linear_since_update_ = angular_since_update_ = 0.0;
     pending_extra_xy_ = pending_extra_theta_ = 0.0;
+    pending_jump_ = false;
     force_update_ = false;
   }
   AppendPaths(scan.stamp_s);
@@ -194,7 +197,7 @@ void RbpfSlam::ForEachParticle(std::size_t n, const std::function<void(std::size
     if (e) std::rethrow_exception(e);
 }
 
-void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_theta) {
+void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_theta, bool after_jump) {
   ++counters_.processed;
   const Pose2& mount = config_.laser_pose_on_base;
   const Pose2 mount_inv = mount.Inverse();
@@ -229,11 +232,11 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     std::size_t top = 0;
     for (std::size_t i = 1; i < n; ++i)
       if (particles_[i].log_weight > particles_[top].log_weight) top = i;
-    // ±3 sigmas of the extra noise; after a jump (whose noise is in extra_theta) every heading, as
-    // the odometry says nothing of the turn it hid.
+    // ±3 sigmas of the extra noise; after a jump every heading, as the odometry says nothing of the
+    // turn it hid.
     RelocalizationWindow window;
     window.half_xy_m = 3.0 * extra_xy;
-    window.half_theta_rad = extra_theta >= config_.jump_sigma_theta_rad ? M_PI : 3.0 * extra_theta;
+    window.half_theta_rad = after_jump ? M_PI : 3.0 * extra_theta;
     const RelocalizationResult found =
         Relocalize(matcher_, particles_[top].map, particles_[top].pose * mount, beams.match, window);
     if (found.moved) ++counters_.relocalizations;

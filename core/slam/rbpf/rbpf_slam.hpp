@@ -97,7 +97,7 @@ class RbpfSlam : public Slam {
   Beams PrepareBeams(const LaserScan& scan);
   // Whether PrepareBeams would give at least one matching beam (without building them).
   bool HasMatchBeam(const LaserScan& scan) const;
-  void ProcessScan(const Beams& beams, double extra_xy, double extra_theta);
+  void ProcessScan(const Beams& beams, double extra_xy, double extra_theta, bool after_jump);
   void Insert(Particle& p, const Beams& beams) const;
   // Calls work(i) for i in [0, n), on config_.threads threads (the calling one included).
   void ForEachParticle(std::size_t n, const std::function<void(std::size_t)>& work) const;
@@ -124,6 +124,7 @@ class RbpfSlam : public Slam {
   Pose2 motion_since_update_;  // odometry motion since the last processed scan (base frame)
   double linear_since_update_ = 0.0, angular_since_update_ = 0.0;
   double pending_extra_xy_ = 0.0, pending_extra_theta_ = 0.0;  // noise owed to bad odometry
+  bool pending_jump_ = false;                                   // ... of which a jump
   double last_processed_stamp_s_ = 0.0;
   bool force_update_ = false;
 };

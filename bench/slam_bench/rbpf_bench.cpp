@@ -28,6 +28,14 @@ std::vector<std::pair<LaserScan, Pose2>> Walk(int n) {
   return out;
 }
 
+// Counter: hill-climb score evaluations per particle and processed update.
+void EvaluationsPerClimb(benchmark::State& state, const rbpf::RbpfSlam& slam) {
+  const auto& c = slam.counters();
+  if (c.processed > 1)
+    state.counters["evals_per_climb"] = static_cast<double>(c.match_evaluations) /
+                                        (static_cast<double>(c.processed - 1) * slam.config().particles);
+}
+
 // Feeds the walk's scans to a filter made from `c`, one AddScan per iteration (a fresh filter
 // after the last scan, outside the timing). Returns the filter for counters.
 std::unique_ptr<rbpf::RbpfSlam> RunUpdates(benchmark::State& state, const rbpf::RbpfConfig& c) {
@@ -44,6 +52,7 @@ std::unique_ptr<rbpf::RbpfSlam> RunUpdates(benchmark::State& state, const rbpf::
     slam->AddScan(walk[i].first, Odometry{walk[i].first.stamp_s, walk[i].second, {}});
     ++i;
   }
+  EvaluationsPerClimb(state, *slam);
   return slam;
 }
 
@@ -83,6 +92,14 @@ void BM_FilterUpdateLskip3(benchmark::State& state) {
   RunUpdates(state, c);
 }
 BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
+
+// 30 particles with the climb's step halvings (GMapping "iterations", default 5) as argument.
+void BM_FilterUpdateIterations(benchmark::State& state) {
+  rbpf::RbpfConfig c = EveryScanUpdates();
+  c.matcher.iterations = static_cast<int>(state.range(0));
+  RunUpdates(state, c);
+}
+BENCHMARK(BM_FilterUpdateIterations)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(200);
 
 // 30 particles matched on 2 threads (the calling one included); map insertion stays on one.
 void BM_FilterUpdateThreads(benchmark::State& state) {

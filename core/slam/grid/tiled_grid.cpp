@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace mwf::slam::grid {
 
@@ -183,35 +184,50 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
   Reserve(from, to);
   const float miss = config_.miss_logodds, hit = config_.hit_logodds, clamp = config_.clamp_logodds;
   const float occ = config_.occupied_logodds;
-  // Bresenham's line algorithm over all octants. The cells before `to` get `miss` (< 0, so only the
-  // lower clamp can apply); the walk runs tile by tile so the copy-on-write lookup happens once per
-  // tile entered: within this call no copy of the grid can be made, so a tile made writable stays
-  // exclusively ours.
-  int x = from.x(), y = from.y();
-  const int dx = std::abs(to.x() - x), dy = -std::abs(to.y() - y);
-  const int sx = x < to.x() ? 1 : -1, sy = y < to.y() ? 1 : -1;
-  int err = dx + dy;
-  while (x != to.x() || y != to.y()) {
-    const int tx = x >> kTileBits, ty = y >> kTileBits;
-    Tile& t = Writable(tx, ty);
-    do {
-      const std::size_t i = static_cast<std::size_t>(TileIndex(x, y));
-      const float before = t.logodds[i];
-      const float v = std::max(before + miss, -clamp);
-      t.logodds[i] = v;
-      // A miss only lowers the log-odds, so the bit can only clear; that is rare along a ray.
-      if (before > occ && v <= occ) SetOccupiedBit(t, x, y, false);
-      const int e2 = 2 * err;
-      if (e2 >= dy) {
-        err += dy;
-        x += sx;
-      }
-      if (e2 <= dx) {
-        err += dx;
-        y += sy;
-      }
-    } while ((x != to.x() || y != to.y()) && (x >> kTileBits) == tx && (y >> kTileBits) == ty);
-  }
+  // Bresenham's line algorithm over all octants, in its symmetric error form: e2 ≥ −ady steps x,
+  // e2 ≤ adx steps y. The major axis steps at every cell (with adx ≥ ady the error never falls below
+  // −ady/2, so e2 ≥ −ady always; likewise for y), so the walk is specialised by major axis, and the
+  // cells before `to` number max(adx, ady) and are counted down instead of compared with `to`. The
+  // minor step is a mask (all ones or zero), as a branch on it would mispredict. The cells before
+  // `to` get `miss` (< 0, so only the lower clamp can apply); the walk runs tile by tile in
+  // tile-local coordinates, so the copy-on-write lookup happens once per tile entered: within this
+  // call no copy of the grid can be made, so a tile made writable stays exclusively ours.
+  const int adx = std::abs(to.x() - from.x()), ady = std::abs(to.y() - from.y());
+  const int sx = from.x() < to.x() ? 1 : -1, sy = from.y() < to.y() ? 1 : -1;
+  auto walk = [&](auto x_major) {
+    constexpr bool kXMajor = decltype(x_major)::value;
+    int err = adx - ady;
+    int x = from.x(), y = from.y();
+    for (int n = kXMajor ? adx : ady; n > 0;) {
+      const int tx = x >> kTileBits, ty = y >> kTileBits;
+      Tile& t = Writable(tx, ty);
+      int lx = x & (kTileSize - 1), ly = y & (kTileSize - 1);
+      do {
+        const std::size_t i = static_cast<std::size_t>((ly << kTileBits) | lx);
+        const float before = t.logodds[i];
+        const float v = std::max(before + miss, -clamp);
+        t.logodds[i] = v;
+        // A miss only lowers the log-odds, so the bit can only clear; that is rare along a ray.
+        if (before > occ && v <= occ) SetOccupiedBit(t, lx, ly, false);
+        const int e2 = 2 * err;
+        if constexpr (kXMajor) {
+          const int step_y = -static_cast<int>(e2 <= adx);
+          err += (adx & step_y) - ady;
+          lx += sx;
+          ly += sy & step_y;
+        } else {
+          const int step_x = -static_cast<int>(e2 >= -ady);
+          err += adx - (ady & step_x);
+          lx += sx & step_x;
+          ly += sy;
+        }
+      } while (--n > 0 && static_cast<unsigned>(lx | ly) < static_cast<unsigned>(kTileSize));
+      x = tx * kTileSize + lx;
+      y = ty * kTileSize + ly;
+    }
+  };
+  if (adx >= ady) walk(std::true_type{});
+  else walk(std::false_type{});
   Tile& last = Writable(to.x() >> kTileBits, to.y() >> kTileBits);
   const std::size_t i = static_cast<std::size_t>(TileIndex(to.x(), to.y()));
   last.logodds[i] = std::clamp(last.logodds[i] + (end_is_hit ? hit : miss), -clamp, clamp);

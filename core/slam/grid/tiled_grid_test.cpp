@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -114,6 +115,52 @@ TEST(LogOddsGrid, RayMarksFreeCellsAndHitEnd) {
   EXPECT_FLOAT_EQ(g.LogOdds(-7, -7), g.config().miss_logodds);
   EXPECT_FLOAT_EQ(g.LogOdds(-3, -3), g.config().miss_logodds);
   EXPECT_FLOAT_EQ(g.LogOdds(0, 0), 2 * g.config().miss_logodds);
+}
+
+// Cells of the line from `a` to `b` before `b`, by the textbook symmetric Bresenham walk that stops
+// when it reaches `b`: the reference for InsertRay's tile-local walk.
+std::vector<Eigen::Vector2i> ReferenceLine(Eigen::Vector2i a, const Eigen::Vector2i& b) {
+  std::vector<Eigen::Vector2i> cells;
+  const int dx = std::abs(b.x() - a.x()), dy = -std::abs(b.y() - a.y());
+  const int sx = a.x() < b.x() ? 1 : -1, sy = a.y() < b.y() ? 1 : -1;
+  int err = dx + dy;
+  while (a != b) {
+    cells.push_back(a);
+    const int e2 = 2 * err;
+    if (e2 >= dy) err += dy, a.x() += sx;
+    if (e2 <= dx) err += dx, a.y() += sy;
+  }
+  return cells;
+}
+
+TEST(LogOddsGrid, RaysWriteTheCellsOfTheReferenceLineInEveryOctant) {
+  // 400 rays from around the origin, up to 300 cells long (so across several 64-cell tiles and into
+  // negative coordinates), half ending in a hit, written twice so the clamp and the occupancy bits
+  // (cleared by later misses) are exercised too.
+  GridConfig c = Config();
+  c.clamp_logodds = 1.0f;
+  LogOddsGrid rays(c), reference(c);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> start(-70, 70), length(-300, 300);
+  Eigen::Vector2i lo(0, 0), hi(0, 0);
+  for (int k = 0; k < 800; ++k) {
+    const Eigen::Vector2i a(start(rng), start(rng));
+    const Eigen::Vector2i b = (k % 50 == 0) ? a : Eigen::Vector2i(a.x() + length(rng), a.y() + length(rng));
+    const bool hit = k % 2 == 0;
+    rays.InsertRay(a, b, hit);
+    for (const Eigen::Vector2i& cell : ReferenceLine(a, b)) reference.Add(cell.x(), cell.y(), c.miss_logodds);
+    reference.Add(b.x(), b.y(), hit ? c.hit_logodds : c.miss_logodds);
+    lo = lo.cwiseMin(a.cwiseMin(b)), hi = hi.cwiseMax(a.cwiseMax(b));
+  }
+  int mismatches = 0, occupied = 0;
+  for (int y = lo.y() - 1; y <= hi.y() + 1; ++y)
+    for (int x = lo.x() - 1; x <= hi.x() + 1; ++x) {
+      mismatches += rays.LogOdds(x, y) != reference.LogOdds(x, y);
+      mismatches += rays.OccupiedBits(x, y, 1) != reference.OccupiedBits(x, y, 1);
+      occupied += reference.OccupiedBits(x, y, 1) != 0;
+    }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(occupied, 100);  // the comparison covers occupied cells, not only free ones
 }
 
 TEST(LogOddsGrid, RayAcrossSharedTilesClonesOnlyTouchedTiles) {

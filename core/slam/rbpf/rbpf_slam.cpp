@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -172,26 +173,32 @@ void RbpfSlam::ForEachParticle(std::size_t n, const std::function<void(std::size
     for (std::size_t i = 0; i < n; ++i) work(i);
     return;
   }
-  // Contiguous chunks; chunk 0 runs on the calling thread. The first exception is rethrown after
-  // every thread has finished.
-  std::vector<std::exception_ptr> errors(threads);
-  auto run_chunk = [&](std::size_t t) {
-    try {
-      for (std::size_t i = t * n / threads; i < (t + 1) * n / threads; ++i) work(i);
-    } catch (...) {
-      errors[t] = std::current_exception();
+  // Each thread takes the next index not yet taken, so a particle whose climb is long does not hold
+  // up a fixed share of the others. work(i) touches only particle i's data, so the result does not
+  // depend on which thread ran which index. An exception is kept per index and the one of the lowest
+  // index is rethrown after every thread has finished (the same one whatever the interleaving).
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(n);
+  auto run = [&] {
+    for (std::size_t i = next.fetch_add(1, std::memory_order_relaxed); i < n;
+         i = next.fetch_add(1, std::memory_order_relaxed)) {
+      try {
+        work(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
     }
   };
   std::vector<std::thread> pool;
   pool.reserve(threads - 1);
   for (std::size_t t = 1; t < threads; ++t) {
     try {
-      pool.emplace_back(run_chunk, t);
+      pool.emplace_back(run);
     } catch (const std::system_error&) {
-      run_chunk(t);  // no thread to be had (resource limits): this chunk runs here
+      break;  // no thread to be had (resource limits): the threads running take its share
     }
   }
-  run_chunk(0);
+  run();
   for (std::thread& th : pool) th.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
@@ -275,6 +282,7 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
   ForEachParticle(twins.size(), [&](std::size_t k) {
     finish(twins[k], static_cast<std::size_t>(particles_[twins[k]].twin_of));
   });
+  for (std::size_t i : leaders) counters_.match_evaluations += static_cast<std::size_t>(climbs[i].evaluations);
   for (Particle& p : particles_) p.twin_of = -1;  // their poses differ from here on
   std::vector<double> log_weights;
   log_weights.reserve(n);
@@ -365,6 +373,7 @@ SlamStats RbpfSlam::Stats() const {
   add("odom_jumps", static_cast<double>(counters_.odom_jumps));
   add("relocalizations", static_cast<double>(counters_.relocalizations));
   add("matches_rejected", static_cast<double>(counters_.matches_rejected));
+  add("match_evaluations", static_cast<double>(counters_.match_evaluations));
   add("last_neff", counters_.last_neff);
   add("live_tiles", static_cast<double>(LiveTiles()));
   add("peak_tiles", static_cast<double>(PeakTiles()));

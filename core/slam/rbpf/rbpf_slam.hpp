@@ -49,6 +49,7 @@ struct RbpfCounters {
   std::size_t odom_jumps = 0;
   std::size_t matches_rejected = 0;  // particle matches at or below minimum_score
   std::size_t relocalizations = 0;   // searches after bad odometry that moved the pose (relocalization.hpp)
+  std::size_t match_evaluations = 0;  // scan scores computed by the hill climbs (ScanMatcher::Optimize)
   double last_neff = 0.0;
 };
 

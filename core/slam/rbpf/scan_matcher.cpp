@@ -88,10 +88,22 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
 }
 
 double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const {
+  return ScoreAbove(map, laser_pose, beams, -std::numeric_limits<double>::infinity());
+}
+
+double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
+                               double threshold) const {
+  // The bound is tested every kBlock beams. ExpNeg(x) ≤ 1 + 2e-15 for x ≥ 0 and the rounding of
+  // a sum of at most 1e5 terms below 1e5 stays far below kMargin, so a sum stopped here could never
+  // have passed `threshold`.
+  constexpr std::size_t kBlock = 64;
+  constexpr double kMargin = 1e-6;
   const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
   const double inv_sigma = 1.0 / config_.sigma;
+  const std::size_t n = beams.points.size();
   double score = 0.0;
-  for (std::size_t i = 0; i < beams.points.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % kBlock == 0 && score + static_cast<double>(n - i) + kMargin < threshold) return score;
     const Eigen::Vector2d& p = beams.points[i];
     const Eigen::Vector2d& d = beams.dirs[i];
     const Eigen::Vector2d hit(laser_pose.x + c * p.x() - s * p.y(), laser_pose.y + s * p.x() + c * p.y());
@@ -153,7 +165,7 @@ MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& ini
         if (last_move >= 0 && i == (last_move ^ 1)) continue;
         const Pose2& m = moves[static_cast<std::size_t>(i)];
         const Pose2 candidate{current.x + m.x, current.y + m.y, WrapAngle(current.theta + m.theta)};
-        const double sc = Score(map, candidate, b);
+        const double sc = ScoreAbove(map, candidate, b, current_score);
         ++r.evaluations;
         if (sc > current_score) {
           current_score = sc;

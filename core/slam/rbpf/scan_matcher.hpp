@@ -57,6 +57,12 @@ class ScanMatcher {
   const MatcherConfig& config() const { return config_; }
   // Score of the beams placed at `laser_pose` (map frame) against `map`.
   double Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
+  // Score when it exceeds `threshold` (bit for bit the value Score gives); otherwise some value
+  // below `threshold`. Each beam adds at most 1, so the sum stops once even every remaining beam
+  // scoring 1 could not lift it past `threshold`: the climb only asks whether a move beats the
+  // current score, and most moves fall well short at the coarse step sizes.
+  double ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
+                    double threshold) const;
   // Score and log-likelihood of the beams at `laser_pose`.
   ScanLikelihood LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                     const MatchBeams& beams) const;

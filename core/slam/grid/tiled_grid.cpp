@@ -184,19 +184,23 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
   Reserve(from, to);
   const float miss = config_.miss_logodds, hit = config_.hit_logodds, clamp = config_.clamp_logodds;
   const float occ = config_.occupied_logodds;
-  // Bresenham's line algorithm over all octants, in its symmetric error form: e2 ≥ −ady steps x,
-  // e2 ≤ adx steps y. The major axis steps at every cell (with adx ≥ ady the error never falls below
-  // −ady/2, so e2 ≥ −ady always; likewise for y), so the walk is specialised by major axis, and the
-  // cells before `to` number max(adx, ady) and are counted down instead of compared with `to`. The
-  // minor step is a mask (all ones or zero), as a branch on it would mispredict. The cells before
-  // `to` get `miss` (< 0, so only the lower clamp can apply); the walk runs tile by tile in
-  // tile-local coordinates, so the copy-on-write lookup happens once per tile entered: within this
-  // call no copy of the grid can be made, so a tile made writable stays exclusively ours.
+  // Bresenham's line algorithm over all octants, in its symmetric error form: e2 = 2·err ≥ −ady
+  // steps x, e2 ≤ adx steps y. The major axis steps at every cell (with adx ≥ ady the error never
+  // falls below −ady/2, so e2 ≥ −ady always; likewise for y), so the walk is specialised by major
+  // axis, and the cells before `to` number max(adx, ady) and are counted down instead of compared
+  // with `to`. The walk keeps the minor-axis test as one decision variable, x-major
+  // E = 2·err − adx (step y when E ≤ 0) and y-major F = 2·err + ady (step x when F ≥ 0), updated by one
+  // of two constants, which is the same sequence of cells with a 3-instruction dependency per cell.
+  // The cells before `to` get `miss` (< 0, so only the lower clamp can apply); the walk runs tile by
+  // tile in tile-local coordinates, so the copy-on-write lookup happens once per tile entered:
+  // within this call no copy of the grid can be made, so a tile made writable stays exclusively ours.
   const int adx = std::abs(to.x() - from.x()), ady = std::abs(to.y() - from.y());
   const int sx = from.x() < to.x() ? 1 : -1, sy = from.y() < to.y() ? 1 : -1;
   auto walk = [&](auto x_major) {
     constexpr bool kXMajor = decltype(x_major)::value;
-    int err = adx - ady;
+    // err starts at adx − ady.
+    int decision = kXMajor ? adx - 2 * ady : 2 * adx - ady;
+    const int on_step = 2 * adx - 2 * ady, off_step = kXMajor ? -2 * ady : 2 * adx;
     int x = from.x(), y = from.y();
     for (int n = kXMajor ? adx : ady; n > 0;) {
       const int tx = x >> kTileBits, ty = y >> kTileBits;
@@ -209,16 +213,13 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
         t.logodds[i] = v;
         // A miss only lowers the log-odds, so the bit can only clear; that is rare along a ray.
         if (before > occ && v <= occ) SetOccupiedBit(t, lx, ly, false);
-        const int e2 = 2 * err;
+        const bool minor_step = kXMajor ? decision <= 0 : decision >= 0;
+        decision += minor_step ? on_step : off_step;
         if constexpr (kXMajor) {
-          const int step_y = -static_cast<int>(e2 <= adx);
-          err += (adx & step_y) - ady;
           lx += sx;
-          ly += sy & step_y;
+          ly += minor_step ? sy : 0;
         } else {
-          const int step_x = -static_cast<int>(e2 >= -ady);
-          err += adx - (ady & step_x);
-          lx += sx & step_x;
+          lx += minor_step ? sx : 0;
           ly += sy;
         }
       } while (--n > 0 && static_cast<unsigned>(lx | ly) < static_cast<unsigned>(kTileSize));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -58,9 +59,12 @@ RelocalizationResult Relocalize(const ScanMatcher& matcher, const grid::LogOddsG
         for (int j = -nxy; j <= nxy; ++j)
           for (int i = -nxy; i <= nxy; ++i) {
             const Pose2 p{c.x + i * out.reach_m, c.y + j * out.reach_m, WrapAngle(c.theta + k * out.step_theta)};
-            const double s = coarse.Score(map, p, sparse);
+            // A pose enters the kept ones only when it scores above the last of them when full.
+            const bool full = best.size() == keep;
+            const double s =
+                coarse.ScoreAbove(map, p, sparse, full ? best.back().first : -std::numeric_limits<double>::infinity());
             ++r.grid_evaluations;
-            if (best.size() == keep && s <= best.back().first) continue;
+            if (full && s <= best.back().first) continue;
             // Insert keeping the order (best first; equal scores keep the earlier pose first).
             auto at = std::upper_bound(best.begin(), best.end(), s,
                                        [](double v, const Scored& e) { return v > e.first; });

@@ -93,10 +93,10 @@ double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose,
 
 double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
                                double threshold) const {
-  // The bound is tested every kBlock beams. ExpNeg(x) ≤ 1 + 2e-15 for x ≥ 0 and the rounding of
+  // The bound is tested every kBlock beams (a test costs a few instructions, a beam about 90 cycles). ExpNeg(x) ≤ 1 + 2e-15 for x ≥ 0 and the rounding of
   // a sum of at most 1e5 terms below 1e5 stays far below kMargin, so a sum stopped here could never
   // have passed `threshold`.
-  constexpr std::size_t kBlock = 64;
+  constexpr std::size_t kBlock = 16;
   constexpr double kMargin = 1e-6;
   const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
   const double inv_sigma = 1.0 / config_.sigma;

@@ -18,7 +18,7 @@ GaussianProposal FitGaussianProposal(const ScanMatcher& matcher, const grid::Log
     const auto& o = offsets[static_cast<std::size_t>(j)];
     const Pose2 x{mode.x + o[0], mode.y + o[1], WrapAngle(mode.theta + o[2])};
     log_tau[static_cast<std::size_t>(j)] =
-        matcher.LikelihoodAndScore(map, x * laser_on_base, beams).log_likelihood +
+        matcher.LogLikelihood(map, x * laser_on_base, beams) +
         MotionLogDensity(prior.from, prior.delta, x, prior.noise, prior.extra_sigma_xy_m, prior.extra_sigma_theta_rad);
   }
   const double top = *std::max_element(log_tau.begin(), log_tau.end());

@@ -265,7 +265,7 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
       return;
     }
     o.pose = o.rejected ? sampled[i] : climbs[l].laser_pose * mount_inv;
-    o.log_likelihood = matcher_.LikelihoodAndScore(particles_[i].map, o.pose * mount, beams.match).log_likelihood;
+    o.log_likelihood = matcher_.LogLikelihood(particles_[i].map, o.pose * mount, beams.match);
   };
   ForEachParticle(leaders.size(), [&](std::size_t k) {
     const std::size_t i = leaders[k];

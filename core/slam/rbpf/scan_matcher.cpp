@@ -114,8 +114,9 @@ double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_
   return score;
 }
 
-ScanLikelihood ScanMatcher::LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
-                                               const MatchBeams& beams) const {
+template <bool kWithScore>
+ScanLikelihood ScanMatcher::Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose,
+                                       const MatchBeams& beams) const {
   const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
   const double no_hit = config_.null_likelihood / config_.lsigma;
   ScanLikelihood out;
@@ -126,7 +127,7 @@ ScanLikelihood ScanMatcher::LikelihoodAndScore(const grid::LogOddsGrid& map, con
     const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
     const double d2 = NearestSquared(map, hit, dir);
     if (d2 >= 0) {
-      out.score += ExpNeg(d2 / config_.sigma);
+      if constexpr (kWithScore) out.score += ExpNeg(d2 / config_.sigma);
       out.log_likelihood += -d2 / config_.lsigma;
       ++out.matched;
     } else {
@@ -134,6 +135,16 @@ ScanLikelihood ScanMatcher::LikelihoodAndScore(const grid::LogOddsGrid& map, con
     }
   }
   return out;
+}
+
+ScanLikelihood ScanMatcher::LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
+                                               const MatchBeams& beams) const {
+  return Likelihood<true>(map, laser_pose, beams);
+}
+
+double ScanMatcher::LogLikelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose,
+                                  const MatchBeams& beams) const {
+  return Likelihood<false>(map, laser_pose, beams).log_likelihood;
 }
 
 MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& initial, const MatchBeams& beams,

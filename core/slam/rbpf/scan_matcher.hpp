@@ -66,6 +66,8 @@ class ScanMatcher {
   // Score and log-likelihood of the beams at `laser_pose`.
   ScanLikelihood LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                     const MatchBeams& beams) const;
+  // LikelihoodAndScore's log-likelihood alone (the same value bit for bit, without the score's exp).
+  double LogLikelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
   // Hill climbing from `initial` over x, y, theta (steps halved `iterations` times); returns the
   // best pose found and its score (over `beams`). When `coarse` is given, the first
   // config().coarse_levels step sizes score it instead of `beams` (see MatcherConfig).
@@ -75,6 +77,8 @@ class ScanMatcher {
  private:
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
   double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
+  template <bool kWithScore>
+  ScanLikelihood Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
   MatcherConfig config_;
 };
 

@@ -43,6 +43,30 @@ TEST(ScanMatcher, ScoresOneCellExactly) {
   EXPECT_DOUBLE_EQ(far.log_likelihood, -0.5 / 0.075);
 }
 
+// The climb's bounded score and the fit's log-likelihood give the values of the full functions bit
+// for bit: at 200 poses around the truth of a room (0-10 cm, 0-0.1 rad off), ScoreAbove against a
+// threshold just below, at and above the true score.
+TEST(ScanMatcher, BoundedScoreAndLogLikelihoodMatchTheFullSums) {
+  const testing::RoomMatchCase room = testing::MakeRoomMatchCase();
+  const ScanMatcher m{MatcherConfig{}};
+  Rng rng(3, "bounded");
+  int stopped = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Pose2 p{room.truth.x + 0.1 * rng.Uniform(-1, 1), room.truth.y + 0.1 * rng.Uniform(-1, 1),
+                  room.truth.theta + 0.1 * rng.Uniform(-1, 1)};
+    const double full = m.Score(room.map, p, room.beams);
+    EXPECT_EQ(m.ScoreAbove(room.map, p, room.beams, full - 1e-9), full);
+    EXPECT_LE(m.ScoreAbove(room.map, p, room.beams, full), full);
+    const double best = m.Score(room.map, room.truth, room.beams);
+    const double bounded = m.ScoreAbove(room.map, p, room.beams, best);
+    if (full > best) EXPECT_EQ(bounded, full);
+    else EXPECT_LT(bounded, best);
+    stopped += bounded != full;
+    EXPECT_EQ(m.LogLikelihood(room.map, p, room.beams), m.LikelihoodAndScore(room.map, p, room.beams).log_likelihood);
+  }
+  EXPECT_GT(stopped, 100);  // most poses this far off stop early against the truth's score
+}
+
 TEST(ScanMatcher, IgnoresTheBackSideOfAWall) {
   grid::LogOddsGrid map(Grid(0.1));
   map.Add(5, 0, 1.0f);

@@ -93,13 +93,21 @@ void BM_FilterUpdateLskip3(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterUpdateLskip3)->Unit(benchmark::kMillisecond)->Iterations(200);
 
-// 30 particles with the climb's step halvings (GMapping "iterations", default 5) as argument.
+// 30 particles with the climb's step halvings (GMapping "iterations", default 5; first argument) on
+// N threads (second argument).
 void BM_FilterUpdateIterations(benchmark::State& state) {
   rbpf::RbpfConfig c = EveryScanUpdates();
   c.matcher.iterations = static_cast<int>(state.range(0));
+  c.threads = static_cast<int>(state.range(1));
   RunUpdates(state, c);
 }
-BENCHMARK(BM_FilterUpdateIterations)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_FilterUpdateIterations)
+    ->Args({3, 1})
+    ->Args({4, 1})
+    ->Args({4, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200)
+    ->UseRealTime();
 
 // 30 particles matched on 2 threads (the calling one included); map insertion stays on one.
 void BM_FilterUpdateThreads(benchmark::State& state) {

@@ -3,18 +3,34 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace mwf::follow {
 
-double FreeDistance(const LaserScan& scan, const Pose2& laser_in_base, double heading_rad,
-                    const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c) {
+namespace {
+
+// The scan's valid points in the base frame, without those near the followed person: computed once
+// per scan, as a search over headings asks for the free distance along up to 25 corridors.
+std::vector<Eigen::Vector2d> ObstaclePoints(const LaserScan& scan, const Pose2& laser_in_base,
+                                            const std::optional<Eigen::Vector2d>& target_in_base,
+                                            const SafetyConfig& c) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(scan.size());
+  const Pose2::PointMap to_base = laser_in_base.Mapping();
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!scan.IsValid(i)) continue;
+    const Eigen::Vector2d p = to_base(scan.Point(i));
+    if (target_in_base && (p - *target_in_base).norm() < c.target_exclusion_radius_m) continue;
+    points.push_back(p);
+  }
+  return points;
+}
+
+double FreeDistanceOf(const std::vector<Eigen::Vector2d>& points, double heading_rad, const SafetyConfig& c) {
   const double half = c.footprint_half_width_m + c.lateral_margin_m;
   const double ch = std::cos(heading_rad), sh = std::sin(heading_rad);
   double free = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (!scan.IsValid(i)) continue;
-    const Eigen::Vector2d p = laser_in_base.Transform(scan.Point(i));
-    if (target_in_base && (p - *target_in_base).norm() < c.target_exclusion_radius_m) continue;
+  for (const Eigen::Vector2d& p : points) {
     // Point in the corridor's frame (x along the heading).
     const double x = ch * p.x() + sh * p.y(), y = -sh * p.x() + ch * p.y();
     if (x <= c.footprint_front_m - 0.05 || std::abs(y) > half) continue;
@@ -23,14 +39,22 @@ double FreeDistance(const LaserScan& scan, const Pose2& laser_in_base, double he
   return free;
 }
 
+}  // namespace
+
+double FreeDistance(const LaserScan& scan, const Pose2& laser_in_base, double heading_rad,
+                    const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c) {
+  return FreeDistanceOf(ObstaclePoints(scan, laser_in_base, target_in_base, c), heading_rad, c);
+}
+
 double SteerAroundObstacles(const LaserScan& scan, const Pose2& laser_in_base, double desired, double needed_m,
                             const std::optional<Eigen::Vector2d>& target_in_base, const SafetyConfig& c,
                             double max_dev, double step) {
-  if (FreeDistance(scan, laser_in_base, desired, target_in_base, c) >= needed_m) return desired;
+  const std::vector<Eigen::Vector2d> points = ObstaclePoints(scan, laser_in_base, target_in_base, c);
+  if (FreeDistanceOf(points, desired, c) >= needed_m) return desired;
   for (double dev = step; dev <= max_dev + 1e-9; dev += step)
     for (const double sign : {1.0, -1.0}) {
       const double h = desired + sign * dev;
-      if (FreeDistance(scan, laser_in_base, h, target_in_base, c) >= needed_m) return h;
+      if (FreeDistanceOf(points, h, c) >= needed_m) return h;
     }
   return desired;
 }

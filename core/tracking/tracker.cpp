@@ -53,7 +53,8 @@ bool Tracker::Update(const TrackerInput& in) {
   }
   std::vector<Eigen::Vector2d> statics;
   statics.reserve(in.static_points.size());
-  for (const Eigen::Vector2d& p : in.static_points) statics.push_back(pose.Transform(p));
+  const Pose2::PointMap to_frame = pose.Mapping();
+  for (const Eigen::Vector2d& p : in.static_points) statics.push_back(to_frame(p));
   grid_.Insert(statics, in.stamp_s, dt);
 
   AssociateAndUpdate(dets, dt);

@@ -34,6 +34,15 @@ struct Pose2 {
     const double c = std::cos(theta), s = std::sin(theta);
     return {x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()};
   }
+  // Transform with the rotation computed once, for mapping many points: the same arithmetic as
+  // Transform, so the same result bit for bit.
+  struct PointMap {
+    double x, y, c, s;
+    Eigen::Vector2d operator()(const Eigen::Vector2d& p) const {
+      return {x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()};
+    }
+  };
+  PointMap Mapping() const { return {x, y, std::cos(theta), std::sin(theta)}; }
   Eigen::Vector2d Translation() const { return {x, y}; }
   Eigen::Matrix3d Matrix() const {
     Eigen::Matrix3d m;

@@ -78,7 +78,8 @@ DiscreteScans Discretize(const PrecomputationGridStack& stack, const PointCloud&
     const Pose2 rotated{initial.x, initial.y, initial.theta + a * step};
     std::vector<Eigen::Vector2i> cells;
     cells.reserve(points.size());
-    for (const Eigen::Vector2d& p : points) cells.push_back(stack.CellIndex(rotated.Transform(p)));
+    const Pose2::PointMap map = rotated.Mapping();
+    for (const Eigen::Vector2d& p : points) cells.push_back(stack.CellIndex(map(p)));
     d.cells.push_back(std::move(cells));
     d.angles.push_back(a * step);
   }

@@ -10,6 +10,7 @@ RangeData ScanToRangeData(const LaserScan& scan, const Pose2& laser_in_base, con
   RangeData out;
   out.origin = laser_in_base.Translation();
   out.returns.reserve(scan.size());
+  const Pose2::PointMap to_base = laser_in_base.Mapping();
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const double a = scan.Angle(i);
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
@@ -17,12 +18,12 @@ RangeData ScanToRangeData(const LaserScan& scan, const Pose2& laser_in_base, con
       const double r = scan.ranges[i];
       if (r < c.min_range_m) continue;
       if (r <= c.max_range_m) {
-        out.returns.push_back(laser_in_base.Transform(r * dir));
+        out.returns.push_back(to_base(r * dir));
       } else if (c.missing_data_ray_length_m > 0.0) {
-        out.misses.push_back(laser_in_base.Transform(std::min(r, c.missing_data_ray_length_m) * dir));
+        out.misses.push_back(to_base(std::min(r, c.missing_data_ray_length_m) * dir));
       }
     } else if (c.missing_data_ray_length_m > 0.0) {
-      out.misses.push_back(laser_in_base.Transform(c.missing_data_ray_length_m * dir));
+      out.misses.push_back(to_base(c.missing_data_ray_length_m * dir));
     }
   }
   return out;
@@ -77,7 +78,8 @@ PointCloud AdaptiveVoxelFilter(const PointCloud& points, double max_length_m, in
 PointCloud TransformCloud(const PointCloud& points, const Pose2& pose) {
   PointCloud out;
   out.reserve(points.size());
-  for (const Eigen::Vector2d& p : points) out.push_back(pose.Transform(p));
+  const Pose2::PointMap map = pose.Mapping();
+  for (const Eigen::Vector2d& p : points) out.push_back(map(p));
   return out;
 }
 

@@ -78,8 +78,9 @@ struct RotationCost {
 double ScoreMatch(const ProbabilityGrid& grid, const PointCloud& points, const Pose2& pose) {
   if (points.empty()) return 0.0;
   double sum = 0.0;
+  const Pose2::PointMap map = pose.Mapping();
   for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2i c = grid.CellIndex(pose.Transform(p));
+    const Eigen::Vector2i c = grid.CellIndex(map(p));
     sum += grid.Probability(c.x(), c.y());
   }
   return sum / static_cast<double>(points.size());
@@ -110,7 +111,8 @@ MatchResult RealTimeCorrelativeMatch(const ProbabilityGrid& grid, const PointClo
   for (int a = -num_angles; a <= num_angles; ++a) {
     const double delta = a * step;
     const Pose2 rotated{prediction.x, prediction.y, prediction.theta + delta};
-    for (std::size_t i = 0; i < points.size(); ++i) cells[i] = grid.CellIndex(rotated.Transform(points[i]));
+    const Pose2::PointMap map = rotated.Mapping();
+    for (std::size_t i = 0; i < points.size(); ++i) cells[i] = grid.CellIndex(map(points[i]));
     for (int dx = -num_linear; dx <= num_linear; ++dx) {
       for (int dy = -num_linear; dy <= num_linear; ++dy) {
         double sum = 0.0;

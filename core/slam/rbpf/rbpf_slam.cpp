@@ -82,7 +82,8 @@ RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) {
 void RbpfSlam::Insert(Particle& p, const Beams& beams) const {
   const Pose2 laser = p.pose * config_.laser_pose_on_base;
   const Eigen::Vector2d origin = laser.Translation();
-  for (std::size_t i = 0; i < beams.ends.size(); ++i) p.map.InsertBeam(origin, laser.Transform(beams.ends[i]), beams.hit[i]);
+  const Pose2::PointMap to_map = laser.Mapping();
+  for (std::size_t i = 0; i < beams.ends.size(); ++i) p.map.InsertBeam(origin, to_map(beams.ends[i]), beams.hit[i]);
 }
 
 void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {

@@ -93,17 +93,18 @@ double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose,
 
 double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
                                double threshold) const {
-  // The bound is tested every kBlock beams (a test costs a few instructions, a beam about 90 cycles). ExpNeg(x) ≤ 1 + 2e-15 for x ≥ 0 and the rounding of
-  // a sum of at most 1e5 terms below 1e5 stays far below kMargin, so a sum stopped here could never
-  // have passed `threshold`.
+  // The bound is tested every kBlock beams (a test costs a few instructions, a beam about 90 cycles).
+  // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms
+  // is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum stopped here
+  // could not have passed `threshold` had it run to the end.
   constexpr std::size_t kBlock = 16;
-  constexpr double kMargin = 1e-6;
   const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
   const double inv_sigma = 1.0 / config_.sigma;
   const std::size_t n = beams.points.size();
+  const double margin = 1e-6 + 1e-15 * static_cast<double>(n) * static_cast<double>(n);
   double score = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (i % kBlock == 0 && score + static_cast<double>(n - i) + kMargin < threshold) return score;
+    if (i % kBlock == 0 && score + static_cast<double>(n - i) + margin < threshold) return score;
     const Eigen::Vector2d& p = beams.points[i];
     const Eigen::Vector2d& d = beams.dirs[i];
     const Eigen::Vector2d hit(laser_pose.x + c * p.x() - s * p.y(), laser_pose.y + s * p.x() + c * p.y());

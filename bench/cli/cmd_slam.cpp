@@ -27,6 +27,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "core/slam/rbpf/rbpf_config.hpp"
 #include "core/slam/rbpf/rbpf_slam.hpp"
+#include "core/types/odometry_interpolation.hpp"
 #include "hw/carmen/carmen_log.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
 
@@ -103,25 +104,6 @@ Input LoadCarmen(const std::string& path) {
   return in;
 }
 
-// Odometry at time t by linear interpolation between the bracketing messages (NaN pose if none).
-Odometry OdomAt(const std::vector<Odometry>& odom, double t) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  Odometry out{t, Pose2{nan, nan, nan}, {}};
-  const auto hi = std::lower_bound(odom.begin(), odom.end(), t, [](const Odometry& o, double s) { return o.stamp_s < s; });
-  if (hi == odom.end()) return out;
-  if (hi->stamp_s == t || hi == odom.begin()) {
-    if (std::abs(hi->stamp_s - t) < 0.05) out.pose = hi->pose;
-    return out;
-  }
-  const Odometry& a = *(hi - 1);
-  const Odometry& b = *hi;
-  if (b.stamp_s - a.stamp_s > 1.0) return out;  // a gap in odometry: missing
-  const double f = (t - a.stamp_s) / (b.stamp_s - a.stamp_s);
-  const Pose2 d = Between(a.pose, b.pose);
-  out.pose = a.pose * Pose2{f * d.x, f * d.y, f * d.theta};
-  return out;
-}
-
 // A bag without the odometry topic is an error naming the topics it has, unless the scanner is
 // stationary (then the odometry is not read).
 Input LoadBag(const std::string& path, const std::string& scan_topic, const std::string& odom_topic, bool stationary) {
@@ -137,7 +119,7 @@ Input LoadBag(const std::string& path, const std::string& scan_topic, const std:
                              "); name it with --odom-topic, or pass --stationary for a scanner that does not move");
   }
   const std::vector<Odometry> odom = ros_msgs::ReadOdometry(bag, odom_topic);
-  for (const LaserScan& s : in.scans) in.odom.push_back(OdomAt(odom, s.stamp_s));
+  for (const LaserScan& s : in.scans) in.odom.push_back(InterpolateOdometry(odom, s.stamp_s));
   return in;
 }
 

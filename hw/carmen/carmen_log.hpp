@@ -1,5 +1,12 @@
-// CARMEN text logs (the Radish / OpenSLAM format): reader of FLASER, ROBOTLASER1, ODOM and PARAM lines
-// (gzip or plain), writer of PARAM / FLASER / ODOM lines that classic SLAM tools (GMapping) read.
+// CARMEN text logs (the Radish / OpenSLAM format): reader of FLASER, ROBOTLASER1, RAWLASER1-4, ODOM and
+// PARAM lines (gzip or plain), writer of PARAM / FLASER / ODOM lines that classic SLAM tools (GMapping)
+// read.
+//
+// RAWLASERk lines (the CARMEN logger's raw scans of laser k, without poses) are used only when the log
+// has no FLASER or ROBOTLASER1 line, since loggers write both for the same scans: then the scans of
+// the lowest k become CarmenLog::lasers, each with the odometry pose interpolated from the ODOM lines
+// at its timestamp (NaN = missing when no ODOM line brackets it within 1 s) and a NaN laser pose (the
+// log gives no reference). Otherwise they are counted in raw_laser_lines and ignored.
 //
 // Beam geometry of FLASER lines (they carry only the range count n): the field of view is, in order of
 // precedence, CarmenReadOptions::fov_rad, PARAM laser_front_laser_fov (degrees), else 270 deg when
@@ -38,8 +45,9 @@ class CarmenError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One FLASER or ROBOTLASER1 line: the scan (stamp_s = the line's timestamp), the laser pose given by
-// the log (for the Radish "corrected" logs: the corrected reference pose), and the odometry pose.
+// One FLASER, ROBOTLASER1 or RAWLASERk line: the scan (stamp_s = the line's timestamp), the laser pose
+// given by the log (for the Radish "corrected" logs: the corrected reference pose), and the odometry
+// pose (see above for RAWLASERk).
 struct LaserRecord {
   LaserScan scan;
   Pose2 laser_pose;
@@ -47,6 +55,7 @@ struct LaserRecord {
   double logger_timestamp_s = 0.0;
   std::string host;
   std::size_t line = 0;  // 1-based line in the file
+  int raw_laser = 0;      // k of a RAWLASERk line, 0 for FLASER and ROBOTLASER1
 };
 
 // One ODOM line: odometry.pose, odometry.twist.vx = tv, twist.wz = rv, stamp = timestamp.
@@ -72,6 +81,7 @@ struct CarmenLog {
   std::size_t comment_lines = 0;  // empty and '#' lines
   std::size_t neff_lines = 0;     // NEFF lines (ignored)
   std::size_t unknown_lines = 0;  // lines with other keywords (ignored)
+  std::size_t raw_laser_lines = 0;  // RAWLASERk lines not used (see above)
   std::size_t bad_lines = 0;      // malformed lines skipped (only with skip_bad_lines)
   std::string first_bad_line;     // "file:line: ..." of the first skipped line
   std::optional<double> saturation_m;  // no-return value detected in the FLASER ranges (see above)

@@ -2,11 +2,15 @@
 // geometry rule in carmen_log.hpp).
 #include <zlib.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "hw/carmen/carmen_log.hpp"
+
+#include "core/types/odometry_interpolation.hpp"
 
 namespace mwf::carmen {
 namespace {
@@ -142,7 +146,33 @@ void DetectSaturation(CarmenLog& log, double default_max) {
     if (r.scan.range_max == default_max) r.scan.range_max = below;
 }
 
-void ParseLine(const Line& l, CarmenLog& log, const CarmenReadOptions& opt, double default_max) {
+// The part ROBOTLASER1 and RAWLASERk lines share: "KEYWORD laser_type start_angle fov resolution
+// max_range accuracy remission_mode n r1..rn nr e1..enr". The scan gets its geometry and ranges
+// (stamp still 0); *remissions gets nr, for the caller to find what follows.
+LaserRecord ParseLaserRanges(const Line& l, const CarmenReadOptions& opt, std::size_t* remissions) {
+  const std::string kw(l.tok[0]);
+  l.Need(9, kw + " type start_angle fov resolution max_range accuracy remission_mode n ...");
+  const double start = l.Num(2, "start_angle"), res = l.Num(4, "angular_resolution");
+  const double max_range = opt.max_range_m ? *opt.max_range_m : l.Num(5, "maximum_range");
+  const std::size_t n = l.Count(8, "the beam count", 100000);
+  l.Need(9 + n + 1, kw + " with " + std::to_string(n) + " ranges and a remission count");
+  const std::size_t nr = l.Count(9 + n, "the remission count", 100000);
+  l.Need(10 + n + nr, kw + " with " + std::to_string(nr) + " remissions");
+  LaserRecord rec;
+  rec.line = l.number;
+  *remissions = nr;
+  rec.scan.ranges.resize(n);
+  for (std::size_t i = 0; i < n; ++i) rec.scan.ranges[i] = static_cast<float>(l.Num(9 + i, "a range"));
+  rec.scan.intensities.resize(nr == n ? n : 0);
+  for (std::size_t i = 0; i < rec.scan.intensities.size(); ++i) {
+    rec.scan.intensities[i] = static_cast<float>(l.Num(10 + n + i, "a remission"));
+  }
+  FillScan(rec.scan, start, res, max_range, 0.0);
+  return rec;
+}
+
+void ParseLine(const Line& l, CarmenLog& log, std::vector<LaserRecord>& raw, const CarmenReadOptions& opt,
+               double default_max) {
   const std::string_view kw = l.tok[0];
   if (kw == "FLASER") {
     l.Need(2, "FLASER n r1..rn x y theta odom_x odom_y odom_theta timestamp [host logger_timestamp]");
@@ -160,27 +190,26 @@ void ParseLine(const Line& l, CarmenLog& log, const CarmenReadOptions& opt, doub
     l.Tail(p + 7, &rec.logger_timestamp_s, &rec.host);
     log.lasers.push_back(std::move(rec));
   } else if (kw == "ROBOTLASER1") {
-    l.Need(9, "ROBOTLASER1 type start_angle fov resolution max_range accuracy remission_mode n ...");
-    const double start = l.Num(2, "start_angle"), res = l.Num(4, "angular_resolution");
-    const double max_range = opt.max_range_m ? *opt.max_range_m : l.Num(5, "maximum_range");
-    const std::size_t n = l.Count(8, "the beam count", 100000);
-    l.Need(9 + n + 1, "ROBOTLASER1 with " + std::to_string(n) + " ranges and a remission count");
-    const std::size_t nr = l.Count(9 + n, "the remission count", 100000);
-    const std::size_t p = 10 + n + nr;
+    std::size_t nr = 0;
+    LaserRecord rec = ParseLaserRanges(l, opt, &nr);
+    const std::size_t p = 10 + rec.scan.ranges.size() + nr;
     l.Need(p + 12, "ROBOTLASER1 laser pose, robot pose, tv, rv, safety distances, turn axis and timestamp");
-    LaserRecord rec;
-    rec.line = l.number;
-    rec.scan.ranges.resize(n);
-    for (std::size_t i = 0; i < n; ++i) rec.scan.ranges[i] = static_cast<float>(l.Num(9 + i, "a range"));
-    rec.scan.intensities.resize(nr == n ? n : 0);
-    for (std::size_t i = 0; i < rec.scan.intensities.size(); ++i) {
-      rec.scan.intensities[i] = static_cast<float>(l.Num(10 + n + i, "a remission"));
-    }
     rec.laser_pose = {l.Num(p, "laser_x"), l.Num(p + 1, "laser_y"), l.Num(p + 2, "laser_theta")};
     rec.odom_pose = {l.Num(p + 3, "robot_x"), l.Num(p + 4, "robot_y"), l.Num(p + 5, "robot_theta")};
-    FillScan(rec.scan, start, res, max_range, l.Stamp(p + 11, "timestamp"));
+    rec.scan.stamp_s = l.Stamp(p + 11, "timestamp");
     l.Tail(p + 12, &rec.logger_timestamp_s, &rec.host);
     log.lasers.push_back(std::move(rec));
+  } else if (kw.size() == 9 && kw.substr(0, 8) == "RAWLASER" && kw[8] >= '1' && kw[8] <= '4') {
+    std::size_t nr = 0;
+    LaserRecord rec = ParseLaserRanges(l, opt, &nr);
+    const std::size_t p = 10 + rec.scan.ranges.size() + nr;
+    l.Need(p + 1, std::string(kw) + " with a timestamp after the remissions");
+    rec.scan.stamp_s = l.Stamp(p, "timestamp");
+    l.Tail(p + 1, &rec.logger_timestamp_s, &rec.host);
+    rec.raw_laser = kw[8] - '0';
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    rec.laser_pose = rec.odom_pose = Pose2{nan, nan, nan};
+    raw.push_back(std::move(rec));
   } else if (kw == "ODOM") {
     l.Need(8, "ODOM x y theta tv rv accel timestamp [host logger_timestamp]");
     OdomRecord rec;
@@ -215,6 +244,31 @@ std::pair<double, double> FlaserBeamGeometry(std::size_t n, std::optional<double
   return {-0.5 * fov, inc};
 }
 
+namespace {
+
+// The rule for RAWLASERk lines at the top of carmen_log.hpp.
+void UseRawLasers(CarmenLog& log, std::vector<LaserRecord> raw) {
+  if (!log.lasers.empty() || raw.empty()) {
+    log.raw_laser_lines = raw.size();
+    return;
+  }
+  int lowest = raw.front().raw_laser;
+  for (const LaserRecord& r : raw) lowest = std::min(lowest, r.raw_laser);
+  std::vector<Odometry> odom;
+  for (const OdomRecord& o : log.odometry) odom.push_back(o.odometry);
+  std::stable_sort(odom.begin(), odom.end(), [](const Odometry& a, const Odometry& b) { return a.stamp_s < b.stamp_s; });
+  for (LaserRecord& r : raw) {
+    if (r.raw_laser != lowest) {
+      ++log.raw_laser_lines;
+      continue;
+    }
+    r.odom_pose = InterpolateOdometry(odom, r.scan.stamp_s).pose;
+    log.lasers.push_back(std::move(r));
+  }
+}
+
+}  // namespace
+
 CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const CarmenReadOptions& options) {
   CarmenLog log;
   // Pass 1: PARAM lines (they apply wherever they stand in the file).
@@ -247,8 +301,9 @@ CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const C
     limit_given = false;
   }
   // Pass 2: everything else.
-  for (const auto& [num, raw] : lines) {
-    Line l{name, num, Tokens(raw)};
+  std::vector<LaserRecord> raw;  // RAWLASERk scans
+  for (const auto& [num, text_line] : lines) {
+    Line l{name, num, Tokens(text_line)};
     if (l.tok.empty() || l.tok[0][0] == '#') {
       ++log.comment_lines;
       continue;
@@ -261,13 +316,14 @@ CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const C
       continue;
     }
     try {
-      ParseLine(l, log, options, default_max);
+      ParseLine(l, log, raw, options, default_max);
     } catch (const CarmenError& e) {
       if (!options.skip_bad_lines) throw;
       ++log.bad_lines;
       if (log.first_bad_line.empty()) log.first_bad_line = e.what();
     }
   }
+  UseRawLasers(log, std::move(raw));
   if (!limit_given) DetectSaturation(log, default_max);
   return log;
 }

@@ -140,6 +140,48 @@ TEST(CarmenParse, RobotLaser1) {
   EXPECT_DOUBLE_EQ(s.stamp_s, 12.5);
 }
 
+// A log of the CARMEN logger's raw lines only: the scans of the lowest RAWLASERk, their odometry
+// interpolated from the ODOM lines, no reference pose; other lasers counted, not used.
+TEST(CarmenParse, RawLaserLinesAloneAreTheScansWithInterpolatedOdometry) {
+  const std::string text =
+      "ODOM 0 0 0 0 0 0 10.0 host 10.0\n"
+      "RAWLASER2 0 -1.5 3.0 0.75 30 0.01 0 5 9 9 9 9 9 0 10.5 host 10.5\n"
+      "RAWLASER1 0 -1.5 3.0 0.75 30 0.01 0 5 1 2 3 4 5 5 7 7 7 7 7 10.5 host 10.5\n"
+      "ODOM 1 2 0.4 0 0 0 11.0 host 11.0\n"
+      "RAWLASER1 0 -1.5 3.0 0.75 30 0.01 0 2 1 2 0 11.0 host 11.0\n"
+      "RAWLASER1 0 -1.5 3.0 0.75 30 0.01 0 2 1 2 0 12.5\n";
+  const CarmenLog log = ParseCarmenLog(text, "raw.log");
+  ASSERT_EQ(log.lasers.size(), 3u);
+  EXPECT_EQ(log.raw_laser_lines, 1u);
+  const LaserRecord& a = log.lasers[0];
+  EXPECT_EQ(a.line, 3u);
+  EXPECT_EQ(a.raw_laser, 1);
+  EXPECT_EQ(a.scan.ranges, (std::vector<float>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(a.scan.intensities, (std::vector<float>{7, 7, 7, 7, 7}));
+  EXPECT_DOUBLE_EQ(a.scan.angle_min, -1.5);
+  EXPECT_DOUBLE_EQ(a.scan.angle_increment, 0.75);
+  EXPECT_DOUBLE_EQ(a.scan.range_max, 30);
+  EXPECT_DOUBLE_EQ(a.scan.stamp_s, 10.5);
+  EXPECT_TRUE(std::isnan(a.laser_pose.x));
+  // Halfway between the ODOM lines: half their relative motion (a turn of 0.2 rad).
+  EXPECT_NEAR(a.odom_pose.theta, 0.2, 1e-12);
+  EXPECT_GT(a.odom_pose.x, 0.4);
+  EXPECT_LT(a.odom_pose.x, 0.6);
+  EXPECT_DOUBLE_EQ(log.lasers[1].odom_pose.x, 1.0);    // at an ODOM line's time: its pose
+  EXPECT_TRUE(std::isnan(log.lasers[2].odom_pose.x));  // after the last ODOM line: missing
+  EXPECT_TRUE(log.lasers[2].host.empty());
+}
+
+TEST(CarmenParse, RawLaserLinesBesideFlaserLinesAreIgnored) {
+  const std::string text =
+      "RAWLASER1 0 -1.5 3.0 0.75 30 0.01 0 2 1 2 0 11.0 host 11.0\n"
+      "FLASER 2 1.0 2.5 0 0 0 0 0 0 11.0 host 11.0\n";
+  const CarmenLog log = ParseCarmenLog(text, "both.log");
+  ASSERT_EQ(log.lasers.size(), 1u);
+  EXPECT_EQ(log.lasers[0].raw_laser, 0);
+  EXPECT_EQ(log.raw_laser_lines, 1u);
+}
+
 void ExpectError(const std::string& text, const std::string& expect) {
   try {
     ParseCarmenLog(text, "bad.log");
@@ -160,6 +202,9 @@ TEST(CarmenErrors, BadLinesNamedByLine) {
   // Times must be finite: a NaN stamp would switch off every later ordering check.
   ExpectError("FLASER 2 1 2 0 0 0 0 0 0 nan\n", "bad.log:1: FLASER: expected a finite timestamp, found 'nan'");
   ExpectError("ODOM 1 2 3 0 0 0 inf\n", "bad.log:1: ODOM: expected a finite timestamp, found 'inf'");
+  ExpectError("RAWLASER1 0 -1.5 3.0 0.75 30 0.01 0 2 1 2 0\n", "bad.log:1: RAWLASER1: expected RAWLASER1 with a timestamp");
+  ExpectError("RAWLASER3 0 -1.5 3.0 0.75 30 0.01 0 2 1 2 4 1\n", "bad.log:1: RAWLASER3: expected RAWLASER3 with 4 remissions");
+  ExpectError("RAWLASER1 0 -1.5 3.0 0.75 30 0.01 0 2 1 2 0 nan\n", "bad.log:1: RAWLASER1: expected a finite timestamp");
   ExpectError("FLASER 2 1 2 0 0 0 0 0 0 5 host -inf\n", "bad.log:1: FLASER: expected a finite logger timestamp");
   ExpectError("PARAM laser_front_laser_fov 1e308\nFLASER 2 1 2 0 0 0 0 0 0 5\n",
               "bad.log:2: FLASER: PARAM laser_front_laser_fov: expected degrees in (0, 360]");

@@ -190,7 +190,8 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
   // axis, and the cells before `to` number max(adx, ady) and are counted down instead of compared
   // with `to`. The walk keeps the minor-axis test as one decision variable, x-major
   // E = 2·err − adx (step y when E ≤ 0) and y-major F = 2·err + ady (step x when F ≥ 0), updated by one
-  // of two constants, which is the same sequence of cells with a 3-instruction dependency per cell.
+  // of two constants: the same sequence of cells, with a shorter chain of dependent instructions per
+  // cell than updating err (BM_InsertScan/1: 580 -> 439 µs).
   // The cells before `to` get `miss` (< 0, so only the lower clamp can apply); the walk runs tile by
   // tile in tile-local coordinates, so the copy-on-write lookup happens once per tile entered:
   // within this call no copy of the grid can be made, so a tile made writable stays exclusively ours.

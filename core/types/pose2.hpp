@@ -29,13 +29,8 @@ struct Pose2 {
     const double c = std::cos(theta), s = std::sin(theta);
     return {-c * x - s * y, s * x - c * y, WrapAngle(-theta)};
   }
-  // Maps a point given in this frame into the parent frame.
-  Eigen::Vector2d Transform(const Eigen::Vector2d& p) const {
-    const double c = std::cos(theta), s = std::sin(theta);
-    return {x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()};
-  }
-  // Transform with the rotation computed once, for mapping many points: the same arithmetic as
-  // Transform, so the same result bit for bit.
+  // Maps points given in this frame into the parent frame, with the rotation computed once (for
+  // mapping many points: Mapping() outside the loop).
   struct PointMap {
     double x, y, c, s;
     Eigen::Vector2d operator()(const Eigen::Vector2d& p) const {
@@ -43,6 +38,8 @@ struct Pose2 {
     }
   };
   PointMap Mapping() const { return {x, y, std::cos(theta), std::sin(theta)}; }
+  // Maps a point given in this frame into the parent frame.
+  Eigen::Vector2d Transform(const Eigen::Vector2d& p) const { return Mapping()(p); }
   Eigen::Vector2d Translation() const { return {x, y}; }
   Eigen::Matrix3d Matrix() const {
     Eigen::Matrix3d m;

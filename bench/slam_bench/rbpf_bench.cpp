@@ -109,7 +109,7 @@ BENCHMARK(BM_FilterUpdateIterations)
     ->Iterations(200)
     ->UseRealTime();
 
-// 30 particles matched on 2 threads (the calling one included); map insertion stays on one.
+// 30 particles matched and inserted on 2 threads (the calling one included).
 void BM_FilterUpdateThreads(benchmark::State& state) {
   rbpf::RbpfConfig c = EveryScanUpdates();
   c.threads = static_cast<int>(state.range(0));

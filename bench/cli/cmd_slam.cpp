@@ -4,13 +4,11 @@
 // detector, the people tracker and the people filter (core/pipeline, as `mwf run`). Writes
 // DIR/map.pgm + map.yaml, DIR/trajectory.txt (`t x y theta` per scan, the format of
 // shared/tools/ate.py), DIR/trajectory.tum and DIR/metrics.json.
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <stdexcept>
 

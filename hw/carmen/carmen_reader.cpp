@@ -171,6 +171,27 @@ LaserRecord ParseLaserRanges(const Line& l, const CarmenReadOptions& opt, std::s
   return rec;
 }
 
+// The rule for RAWLASERk lines at the top of carmen_log.hpp.
+void UseRawLasers(CarmenLog& log, std::vector<LaserRecord> raw) {
+  if (!log.lasers.empty() || raw.empty()) {
+    log.raw_laser_lines = raw.size();
+    return;
+  }
+  int lowest = raw.front().raw_laser;
+  for (const LaserRecord& r : raw) lowest = std::min(lowest, r.raw_laser);
+  std::vector<Odometry> odom;
+  for (const OdomRecord& o : log.odometry) odom.push_back(o.odometry);
+  std::stable_sort(odom.begin(), odom.end(), [](const Odometry& a, const Odometry& b) { return a.stamp_s < b.stamp_s; });
+  for (LaserRecord& r : raw) {
+    if (r.raw_laser != lowest) {
+      ++log.raw_laser_lines;
+      continue;
+    }
+    r.odom_pose = InterpolateOdometry(odom, r.scan.stamp_s).pose;
+    log.lasers.push_back(std::move(r));
+  }
+}
+
 void ParseLine(const Line& l, CarmenLog& log, std::vector<LaserRecord>& raw, const CarmenReadOptions& opt,
                double default_max) {
   const std::string_view kw = l.tok[0];
@@ -243,31 +264,6 @@ std::pair<double, double> FlaserBeamGeometry(std::size_t n, std::optional<double
   const double inc = (n % 2 == 1) ? (n > 1 ? fov / static_cast<double>(n - 1) : 0.0) : fov / static_cast<double>(n);
   return {-0.5 * fov, inc};
 }
-
-namespace {
-
-// The rule for RAWLASERk lines at the top of carmen_log.hpp.
-void UseRawLasers(CarmenLog& log, std::vector<LaserRecord> raw) {
-  if (!log.lasers.empty() || raw.empty()) {
-    log.raw_laser_lines = raw.size();
-    return;
-  }
-  int lowest = raw.front().raw_laser;
-  for (const LaserRecord& r : raw) lowest = std::min(lowest, r.raw_laser);
-  std::vector<Odometry> odom;
-  for (const OdomRecord& o : log.odometry) odom.push_back(o.odometry);
-  std::stable_sort(odom.begin(), odom.end(), [](const Odometry& a, const Odometry& b) { return a.stamp_s < b.stamp_s; });
-  for (LaserRecord& r : raw) {
-    if (r.raw_laser != lowest) {
-      ++log.raw_laser_lines;
-      continue;
-    }
-    r.odom_pose = InterpolateOdometry(odom, r.scan.stamp_s).pose;
-    log.lasers.push_back(std::move(r));
-  }
-}
-
-}  // namespace
 
 CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const CarmenReadOptions& options) {
   CarmenLog log;

@@ -117,13 +117,21 @@ void BM_FilterUpdateThreads(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterUpdateThreads)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(200)->UseRealTime();
 
-// 30 particles with the matching end points thinned to match_point_spacing_m (mm as argument).
+// 30 particles with the matching end points thinned to match_point_spacing_m (mm, first argument) on
+// N threads (second argument).
 void BM_FilterUpdateSpacing(benchmark::State& state) {
   rbpf::RbpfConfig c = EveryScanUpdates();
   c.match_point_spacing_m = static_cast<double>(state.range(0)) / 1000.0;
+  c.threads = static_cast<int>(state.range(1));
   RunUpdates(state, c);
 }
-BENCHMARK(BM_FilterUpdateSpacing)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_FilterUpdateSpacing)
+    ->Args({20, 1})
+    ->Args({20, 2})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200)
+    ->UseRealTime();
 
 // 30 particles with the climb's first levels (argument) scoring end points 0.1 m apart.
 void BM_FilterUpdateCoarseLevels(benchmark::State& state) {

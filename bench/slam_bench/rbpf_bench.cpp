@@ -171,7 +171,8 @@ void BM_MatcherScore(benchmark::State& state) {
 BENCHMARK(BM_MatcherScore)->Args({1, 1})->Args({1, 0})->Args({2, 1});
 
 // The search after an odometry jump (relocalization.hpp): a 1081-beam scan against the room map at
-// 0.02 m, over ±1.5 m (3 jump sigmas) and every heading, from a guess 0.9 m and 1.4 rad off.
+// 0.02 m, over ±1.5 m (3 jump sigmas) and every heading, from a guess 0.9 m and 1.4 rad off, on N
+// threads (argument).
 void BM_Relocalize(benchmark::State& state) {
   const rbpf::testing::RoomMatchCase room = rbpf::testing::MakeRoomMatchCase();
   const grid::LogOddsGrid& map = room.map;
@@ -182,11 +183,13 @@ void BM_Relocalize(benchmark::State& state) {
   w.half_xy_m = 1.5;
   w.half_theta_rad = M_PI;
   rbpf::RelocalizationResult r;
-  for (auto _ : state) r = rbpf::Relocalize(m, map, Pose2{truth.x + 0.7, truth.y - 0.55, truth.theta - 1.4}, b, w);
+  for (auto _ : state)
+    r = rbpf::Relocalize(m, map, Pose2{truth.x + 0.7, truth.y - 0.55, truth.theta - 1.4}, b, w,
+                         static_cast<int>(state.range(0)));
   state.counters["grid_evaluations"] = r.grid_evaluations;
   state.counters["error_mm"] = 1000.0 * std::hypot(r.laser_pose.x - truth.x, r.laser_pose.y - truth.y);
 }
-BENCHMARK(BM_Relocalize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Relocalize)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Map insertion of one 1081-beam scan at 0.02 m (Bresenham rays and end points), into one grid
 // (argument 1, cache-warm) or round-robin into 30 separate grids (argument 30, as 30 particles).

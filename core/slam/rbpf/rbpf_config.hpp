@@ -55,8 +55,9 @@ struct RbpfConfig {
   double jump_sigma_theta_rad = 0.3;
   double missing_sigma_xy_m = 0.2;
   double missing_sigma_theta_rad = 0.1;
-  // Threads that scan-match the particles of an update (the calling thread included). The result
-  // is the same for any number; map insertion stays on the calling thread.
+  // Threads (the calling one included) that scan-match and map-insert the particles of an update
+  // and score the grid of the search after an odometry fault (relocalization.hpp). The result is
+  // the same bit for bit for any number.
   int threads = 1;
   std::uint64_t seed = 1;            // random streams derive from (seed, "rbpf")
 };

@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <optional>
-#include <system_error>
-#include <thread>
 
 #include "core/slam/rbpf/gaussian_proposal.hpp"
 #include "core/slam/rbpf/motion_model.hpp"
+#include "core/slam/rbpf/parallel_for.hpp"
 #include "core/slam/rbpf/relocalization.hpp"
 #include "core/slam/rbpf/resampling.hpp"
 
@@ -169,40 +166,8 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
 }
 
 void RbpfSlam::ForEachParticle(std::size_t n, const std::function<void(std::size_t)>& work) const {
-  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(config_.threads), n);
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) work(i);
-    return;
-  }
-  // Each thread takes the next index not yet taken, so a particle whose climb is long does not hold
-  // up a fixed share of the others. work(i) touches only particle i's data, so the result does not
-  // depend on which thread ran which index. An exception is kept per index and the one of the lowest
-  // index is rethrown after every thread has finished (the same one whatever the interleaving).
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(n);
-  auto run = [&] {
-    for (std::size_t i = next.fetch_add(1, std::memory_order_relaxed); i < n;
-         i = next.fetch_add(1, std::memory_order_relaxed)) {
-      try {
-        work(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (std::size_t t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(run);
-    } catch (const std::system_error&) {
-      break;  // no thread to be had (resource limits): the threads running take its share
-    }
-  }
-  run();
-  for (std::thread& th : pool) th.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  // work(i) touches only particle i's data, so the result does not depend on which thread ran it.
+  ParallelFor(n, config_.threads, [&work](std::size_t i, int) { work(i); });
 }
 
 void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_theta, bool after_jump) {
@@ -246,7 +211,7 @@ void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_the
     window.half_xy_m = 3.0 * extra_xy;
     window.half_theta_rad = after_jump ? M_PI : 3.0 * extra_theta;
     const RelocalizationResult found =
-        Relocalize(matcher_, particles_[top].map, particles_[top].pose * mount, beams.match, window);
+        Relocalize(matcher_, particles_[top].map, particles_[top].pose * mount, beams.match, window, config_.threads);
     if (found.moved) ++counters_.relocalizations;
     const Pose2 correction = particles_[top].pose.Inverse() * (found.laser_pose * mount_inv);
     for (std::size_t i = 0; i < n; ++i) starts[i] = particles_[i].pose * correction;

@@ -289,6 +289,21 @@ TEST(RbpfSlam, FindsTheRobotAfterAJumpThatHidesMotion) {
       EXPECT_EQ(slam.counters().relocalizations, 1u) << what;
       EXPECT_NEAR(slam.CurrentPose().x, run.truth[n - 1].x, 0.2) << what;
       EXPECT_NEAR(slam.CurrentPose().y, run.truth[n - 1].y, 0.2) << what;
+      if (seed != 1) continue;
+      // On 2 threads (the search's grid too) the same trajectory, bit for bit.
+      c.threads = 2;
+      RbpfSlam two(c);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i >= 80 && i < 86) continue;
+        const Pose2 odom = i >= 86 ? Pose2{100.0, -50.0, 1.0} * run.odom[i] : run.odom[i];
+        two.AddScan(run.scans[i], Odometry{run.scans[i].stamp_s, odom, {}});
+      }
+      const std::vector<Pose2> a = Poses(slam.Trajectory()), b = Poses(two.Trajectory());
+      ASSERT_EQ(a.size(), b.size()) << what;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].x, b[i].x) << what << " pose " << i;
+        ASSERT_EQ(a[i].theta, b[i].theta) << what << " pose " << i;
+      }
     }
 }
 

@@ -29,8 +29,9 @@ struct RelocalizationResult {
 };
 
 // Searches `map` around `guess` (laser frame) for the beams; `matcher` is the filter's own. Returns
-// the better of the climb from the guess and the climb from the grid's best pose.
+// the better of the climb from the guess and the climb from the grid's best pose. The grid is
+// scored on `threads` threads (RbpfConfig::threads), with the same result for any count.
 RelocalizationResult Relocalize(const ScanMatcher& matcher, const grid::LogOddsGrid& map, const Pose2& guess,
-                                const MatchBeams& beams, const RelocalizationWindow& window);
+                                const MatchBeams& beams, const RelocalizationWindow& window, int threads = 1);
 
 }  // namespace mwf::slam::rbpf

@@ -47,6 +47,29 @@ TEST(Relocalize, KeepsTheGuessWhenItIsRight) {
   EXPECT_EQ(r.score, climb.score);
 }
 
+// The grid scored on 1, 2, 3 or 5 threads gives the same result bit for bit: far off (the search
+// moves the pose) and where most of the window scores nothing (ties broken by grid order).
+TEST(Relocalize, ResultDoesNotDependOnTheThreadCount) {
+  const testing::RoomMatchCase room = testing::MakeRoomMatchCase(0.05);
+  const ScanMatcher matcher{MatcherConfig{}};
+  RelocalizationWindow w;
+  w.half_xy_m = 1.5;
+  w.half_theta_rad = M_PI;
+  for (const Pose2& guess : {Pose2{room.truth.x + 0.7, room.truth.y - 0.55, room.truth.theta - 1.4},
+                             Pose2{room.truth.x + 30.0, room.truth.y, room.truth.theta}}) {
+    const RelocalizationResult one = Relocalize(matcher, room.map, guess, room.beams, w, 1);
+    for (int threads : {2, 3, 5}) {
+      const RelocalizationResult r = Relocalize(matcher, room.map, guess, room.beams, w, threads);
+      EXPECT_EQ(r.laser_pose.x, one.laser_pose.x) << threads;
+      EXPECT_EQ(r.laser_pose.y, one.laser_pose.y) << threads;
+      EXPECT_EQ(r.laser_pose.theta, one.laser_pose.theta) << threads;
+      EXPECT_EQ(r.score, one.score) << threads;
+      EXPECT_EQ(r.moved, one.moved) << threads;
+      EXPECT_EQ(r.grid_evaluations, one.grid_evaluations) << threads;
+    }
+  }
+}
+
 // With no window, or no beams, only the climb from the guess is done.
 TEST(Relocalize, EmptyWindowOrScanIsTheClimb) {
   const testing::RoomMatchCase room = testing::MakeRoomMatchCase(0.05);

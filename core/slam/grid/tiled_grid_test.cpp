@@ -134,9 +134,9 @@ std::vector<Eigen::Vector2i> ReferenceLine(Eigen::Vector2i a, const Eigen::Vecto
 }
 
 TEST(LogOddsGrid, RaysWriteTheCellsOfTheReferenceLineInEveryOctant) {
-  // 400 rays from around the origin, up to 300 cells long (so across several 64-cell tiles and into
-  // negative coordinates), half ending in a hit, written twice so the clamp and the occupancy bits
-  // (cleared by later misses) are exercised too.
+  // 800 rays from around the origin, up to 300 cells long (so across several 64-cell tiles and into
+  // negative coordinates), half ending in a hit, crossing each other so the clamp and the occupancy
+  // bits (cleared by later misses) are exercised too; then 400 shallow ones along x and along y.
   GridConfig c = Config();
   c.clamp_logodds = 1.0f;
   LogOddsGrid rays(c), reference(c);
@@ -147,6 +147,20 @@ TEST(LogOddsGrid, RaysWriteTheCellsOfTheReferenceLineInEveryOctant) {
     const Eigen::Vector2i a(start(rng), start(rng));
     const Eigen::Vector2i b = (k % 50 == 0) ? a : Eigen::Vector2i(a.x() + length(rng), a.y() + length(rng));
     const bool hit = k % 2 == 0;
+    rays.InsertRay(a, b, hit);
+    for (const Eigen::Vector2i& cell : ReferenceLine(a, b)) reference.Add(cell.x(), cell.y(), c.miss_logodds);
+    reference.Add(b.x(), b.y(), hit ? c.hit_logodds : c.miss_logodds);
+    lo = lo.cwiseMin(a.cwiseMin(b)), hi = hi.cwiseMax(a.cwiseMax(b));
+  }
+  // 400 shallow rays (|dx| ≥ 3·|dy|, a tenth of them along a row), which walk row by row.
+  std::mt19937 shallow_rng(8);
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector2i a(start(shallow_rng), start(shallow_rng));
+    const int dx = length(shallow_rng), dy = k % 10 == 0 ? 0 : length(shallow_rng) / 3;
+    const int minor = dy * std::abs(dx) / 300;  // |minor| ≤ |dx| / 3
+    const Eigen::Vector2i b =
+        k % 2 == 0 ? Eigen::Vector2i(a.x() + dx, a.y() + minor) : Eigen::Vector2i(a.x() + minor, a.y() + dx);
+    const bool hit = k % 3 == 0;
     rays.InsertRay(a, b, hit);
     for (const Eigen::Vector2i& cell : ReferenceLine(a, b)) reference.Add(cell.x(), cell.y(), c.miss_logodds);
     reference.Add(b.x(), b.y(), hit ? c.hit_logodds : c.miss_logodds);

@@ -276,13 +276,16 @@ TEST(RbpfSlam, FindsTheRobotAfterAJumpThatHidesMotion) {
       RbpfConfig c = TestConfig();
       c.proposal = proposal;
       c.seed = seed;
-      RbpfSlam slam(c);
       const std::size_t n = 150;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (i >= 80 && i < 86) continue;
-        const Pose2 odom = i >= 86 ? Pose2{100.0, -50.0, 1.0} * run.odom[i] : run.odom[i];
-        slam.AddScan(run.scans[i], Odometry{run.scans[i].stamp_s, odom, {}});
-      }
+      auto feed = [&run, n](RbpfSlam& slam) {
+        for (std::size_t i = 0; i < n; ++i) {
+          if (i >= 80 && i < 86) continue;
+          const Pose2 odom = i >= 86 ? Pose2{100.0, -50.0, 1.0} * run.odom[i] : run.odom[i];
+          slam.AddScan(run.scans[i], Odometry{run.scans[i].stamp_s, odom, {}});
+        }
+      };
+      RbpfSlam slam(c);
+      feed(slam);
       const std::string what = std::string(ToString(proposal)) + " seed " + std::to_string(seed);
       EXPECT_NEAR(WrapAngle(run.truth[86].theta - run.truth[79].theta), 1.0, 0.05);  // the turn hidden
       EXPECT_EQ(slam.counters().odom_jumps, 1u) << what;
@@ -293,15 +296,12 @@ TEST(RbpfSlam, FindsTheRobotAfterAJumpThatHidesMotion) {
       // On 2 threads (the search's grid too) the same trajectory, bit for bit.
       c.threads = 2;
       RbpfSlam two(c);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (i >= 80 && i < 86) continue;
-        const Pose2 odom = i >= 86 ? Pose2{100.0, -50.0, 1.0} * run.odom[i] : run.odom[i];
-        two.AddScan(run.scans[i], Odometry{run.scans[i].stamp_s, odom, {}});
-      }
+      feed(two);
       const std::vector<Pose2> a = Poses(slam.Trajectory()), b = Poses(two.Trajectory());
       ASSERT_EQ(a.size(), b.size()) << what;
       for (std::size_t i = 0; i < a.size(); ++i) {
         ASSERT_EQ(a[i].x, b[i].x) << what << " pose " << i;
+        ASSERT_EQ(a[i].y, b[i].y) << what << " pose " << i;
         ASSERT_EQ(a[i].theta, b[i].theta) << what << " pose " << i;
       }
     }

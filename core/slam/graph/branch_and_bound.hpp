@@ -32,6 +32,12 @@ class PrecomputationGridStack {
   double ToProbability(double normalised) const { return min_p_ + normalised * (max_p_ - min_p_); }
   int width() const { return width_; }
   int height() const { return height_; }
+  // Bytes held by the levels' cells.
+  std::size_t MemoryBytes() const {
+    std::size_t n = 0;
+    for (const Level& l : levels_) n += l.cells.size();
+    return n;
+  }
 
  private:
   struct Level {

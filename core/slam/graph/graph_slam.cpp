@@ -1,6 +1,7 @@
 #include "core/slam/graph/graph_slam.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace mwf::slam::graph {
 namespace {
@@ -40,6 +41,18 @@ void GraphSlam::AddScan(const LaserScan& scan, const Odometry& odom) {
     node = pose_graph_.AddNode(scan.stamp_s, r.local_pose, std::move(r.matching_points), r.insertion, local_.submaps());
   }
   scans_.push_back({scan.stamp_s, r.local_pose, node});
+  if (r.inserted) CheckTotalMemory();
+}
+
+void GraphSlam::CheckTotalMemory() const {
+  const double mb = static_cast<double>(pose_graph_.GridMemoryBytes()) / 1048576.0;
+  if (mb <= config_.submaps.max_total_memory_mb) return;
+  std::ostringstream e;
+  e << "graph SLAM: the " << pose_graph_.num_submaps() << " submaps' grids hold " << mb
+    << " MB after the scan at t = " << last_stamp_s_ << " s, beyond submaps.max_total_memory_mb = "
+    << config_.submaps.max_total_memory_mb
+    << " MB; raise it, or use a coarser submaps.resolution_m";
+  throw GridMemoryError(e.str());
 }
 
 void GraphSlam::Finish() { pose_graph_.Optimize(); }
@@ -72,6 +85,7 @@ SlamStats GraphSlam::Stats() const {
               {"odom_jumps", static_cast<double>(odom_jumps_)},
               {"nodes", static_cast<double>(pose_graph_.num_nodes())},
               {"submaps", static_cast<double>(pose_graph_.num_submaps())},
+              {"grid_memory_mb", static_cast<double>(pose_graph_.GridMemoryBytes()) / 1048576.0},
               {"loop_closure_searches", static_cast<double>(c.loop_closure_searches)},
               {"loop_closures_accepted", static_cast<double>(c.loop_closures_accepted)},
               {"loop_closures_rejected_low_score", static_cast<double>(c.loop_closures_rejected_low_score)},

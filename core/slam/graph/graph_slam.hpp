@@ -20,6 +20,9 @@ class GraphSlam final : public Slam {
   // Validates the config (throws config::ConfigError when out of range).
   explicit GraphSlam(const GraphSlamConfig& config);
 
+  // Throws GridMemoryError when a submap grid would pass submaps.max_extent_m or
+  // max_grid_memory_mb, or when, after the scan was added, all submaps together hold more than
+  // submaps.max_total_memory_mb (the scan stays added; every later scan with a new node throws too).
   void AddScan(const LaserScan& scan, const Odometry& odom_at_scan) override;
   void Finish() override;
   Pose2 CurrentPose() const override;
@@ -37,6 +40,8 @@ class GraphSlam final : public Slam {
     int node;  // latest node at or before this scan (-1: none yet)
   };
   Pose2 GlobalPose(const ScanPose& s) const;
+  // Throws GridMemoryError when the submaps hold more than submaps.max_total_memory_mb.
+  void CheckTotalMemory() const;
 
   GraphSlamConfig config_;
   LocalTrajectoryBuilder local_;

@@ -48,6 +48,7 @@ void ReadSubmaps(MapReader r, SubmapConfig& c) {
   Read(r, "max_probability", c.max_probability, 0.51, 0.99);
   Read(r, "max_extent_m", c.max_extent_m, 1.0, 1e5);
   Read(r, "max_grid_memory_mb", c.max_grid_memory_mb, 1.0, 1e6);
+  Read(r, "max_total_memory_mb", c.max_total_memory_mb, 1.0, 1e7);
   r.Finish();
 }
 
@@ -150,6 +151,7 @@ void ValidateGraphSlamConfig(const GraphSlamConfig& c) {
   range(c.submaps.coarse_resolution_m, c.submaps.resolution_m, 2.0, "submaps.coarse_resolution_m");
   range(c.submaps.max_extent_m, 1.0, 1e5, "submaps.max_extent_m");
   range(c.submaps.max_grid_memory_mb, 1.0, 1e6, "submaps.max_grid_memory_mb");
+  range(c.submaps.max_total_memory_mb, 1.0, 1e7, "submaps.max_total_memory_mb");
   check(c.submaps.num_range_data >= 1, "submaps.num_range_data must be >= 1");
   check(c.submaps.hit_probability > 0.5 && c.submaps.hit_probability < 1, "submaps.hit_probability in (0.5, 1)");
   check(c.submaps.miss_probability > 0 && c.submaps.miss_probability < 0.5, "submaps.miss_probability in (0, 0.5)");

@@ -40,6 +40,9 @@ struct SubmapConfig {
   // the key, instead of allocating for an implausible pose or range.
   double max_extent_m = 2000.0;        // side of the grid's bounding box
   double max_grid_memory_mb = 512.0;   // its cells (2 bytes each): ~320 m square at 0.02 m
+  // Bound on all submaps together: their fine and coarse grids and the loop-closure grids of the
+  // finished ones (GraphSlam::AddScan throws GridMemoryError naming the key once they pass it).
+  double max_total_memory_mb = 4096.0;
 };
 
 // Real-time correlative scan matcher (Olson 2009; Hess et al. Sec. IV-B), run before Ceres.

@@ -87,6 +87,9 @@ TEST(GraphSlamConfig, FinalConfigIsValidatedNamingTheKey) {
   c = GraphSlamConfig{};
   c.submaps.max_grid_memory_mb = 0;
   EXPECT_NE(ValidationErrorOf(c).find("submaps.max_grid_memory_mb"), std::string::npos);
+  c = GraphSlamConfig{};
+  c.submaps.max_total_memory_mb = nan;
+  EXPECT_NE(ValidationErrorOf(c).find("submaps.max_total_memory_mb"), std::string::npos) << ValidationErrorOf(c);
 }
 
 TEST(GraphSlamConfig, OdometryJumpAndGridBoundKeys) {
@@ -95,16 +98,20 @@ TEST(GraphSlamConfig, OdometryJumpAndGridBoundKeys) {
   EXPECT_EQ(d.odom_jump_rad, 2.0);
   EXPECT_EQ(d.submaps.max_extent_m, 2000.0);
   EXPECT_EQ(d.submaps.max_grid_memory_mb, 512.0);
-  const GraphSlamConfig c =
-      Load("odom_jump_m: 1.5\nodom_jump_rad: 0.5\nsubmaps:\n  max_extent_m: 300\n  max_grid_memory_mb: 64\n");
+  EXPECT_EQ(d.submaps.max_total_memory_mb, 4096.0);
+  const GraphSlamConfig c = Load(
+      "odom_jump_m: 1.5\nodom_jump_rad: 0.5\nsubmaps:\n  max_extent_m: 300\n  max_grid_memory_mb: 64\n"
+      "  max_total_memory_mb: 256\n");
   EXPECT_EQ(c.odom_jump_m, 1.5);
   EXPECT_EQ(c.odom_jump_rad, 0.5);
   EXPECT_EQ(c.submaps.max_extent_m, 300.0);
   EXPECT_EQ(c.submaps.max_grid_memory_mb, 64.0);
+  EXPECT_EQ(c.submaps.max_total_memory_mb, 256.0);
   EXPECT_NE(ErrorOf("odom_jump_m: 0\n").find("odom_jump_m"), std::string::npos);
   EXPECT_NE(ErrorOf("odom_jump_rad: .nan\n").find("odom_jump_rad"), std::string::npos);
   EXPECT_NE(ErrorOf("submaps:\n  max_extent_m: -1\n").find("submaps.max_extent_m"), std::string::npos);
   EXPECT_NE(ErrorOf("submaps:\n  max_grid_memory_mb: 0\n").find("submaps.max_grid_memory_mb"), std::string::npos);
+  EXPECT_NE(ErrorOf("submaps:\n  max_total_memory_mb: 0.5\n").find("submaps.max_total_memory_mb"), std::string::npos);
   EXPECT_NE(ErrorOf("laser_in_base: [.nan, 0, 0]\n").find("laser_in_base"), std::string::npos);
 }
 

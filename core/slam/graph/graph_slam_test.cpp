@@ -169,6 +169,32 @@ TEST(GraphSlam, SameInputSameResult) {
   EXPECT_EQ(a.map.cells, b.map.cells);
 }
 
+// All submaps together are bounded (submaps.max_total_memory_mb) though each stays far below its own
+// bound: a run whose submaps hold M MB runs through with a bound of M, and stops with an error naming
+// the key and the size once they pass a bound of M / 2; grid_memory_mb reports M.
+TEST(GraphSlam, AllSubmapsTogetherAreBoundedByTheTotalMemory) {
+  const auto path = RingPath(0.5);
+  GraphSlamConfig c = TestConfig();
+  c.submaps.resolution_m = 0.01;
+  const RunResult full = RunSlam(RingWorld(), path, c, 0.0, 1);
+  const double total_mb = Stat(full.stats, "grid_memory_mb");
+  ASSERT_GT(total_mb, 4.0) << "the run should need a few MB to make the bound meaningful";
+  EXPECT_GT(Stat(full.stats, "submaps"), 4);
+  c.submaps.max_total_memory_mb = total_mb;
+  EXPECT_NO_THROW(RunSlam(RingWorld(), path, c, 0.0, 1));
+  c.submaps.max_total_memory_mb = total_mb / 2;
+  try {
+    RunSlam(RingWorld(), path, c, 0.0, 1);
+    FAIL() << "expected the total bound of " << total_mb / 2 << " MB to be exceeded";
+  } catch (const GridMemoryError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("beyond submaps.max_total_memory_mb = " + std::to_string(static_cast<int>(total_mb / 2))),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("submaps' grids hold"), std::string::npos) << what;
+  }
+}
+
 TEST(GraphSlam, BadScansAreSkippedAndCounted) {
   GraphSlam slam(TestConfig());
   const auto world = RingWorld();

@@ -60,6 +60,15 @@ int PoseGraph::AddNode(double stamp_s, const Pose2& local_pose, PointCloud point
   return node;
 }
 
+std::size_t PoseGraph::GridMemoryBytes() const {
+  std::size_t n = 0;
+  for (const SubmapEntry& e : submaps_) {
+    n += e.submap->fine.MemoryBytes() + e.submap->coarse.MemoryBytes();
+    if (e.stack) n += e.stack->MemoryBytes();
+  }
+  return n;
+}
+
 void PoseGraph::FinishSubmap(int submap) {
   SubmapEntry& e = submaps_[submap];
   e.finished = true;

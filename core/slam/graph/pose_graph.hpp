@@ -47,6 +47,10 @@ class PoseGraph {
   // Map frame = global frame; a local pose maps to global via the latest correction.
   Pose2 LocalToGlobal(const Pose2& local) const { return global_from_local_ * local; }
 
+  // Bytes held by all submaps' fine and coarse grids and the finished ones' loop-closure grids
+  // (SubmapConfig::max_total_memory_mb).
+  std::size_t GridMemoryBytes() const;
+
   // Combines all submaps' fine grids at their global poses into one grid at `resolution_m`, summing
   // the log-odds of the cells that cover each output cell (nearest neighbour); never-seen cells unknown.
   OccupancyGrid AssembleMap(double resolution_m) const;

@@ -35,6 +35,8 @@ class ProbabilityGrid {
   ProbabilityGrid(double resolution_m, double min_probability, double max_probability, const GridLimits& limits = {});
 
   double resolution() const { return resolution_m_; }
+  // Bytes held by the cells.
+  std::size_t MemoryBytes() const { return cells_.size() * sizeof(std::uint16_t); }
   // Lower-left corner of cell (0, 0) in the submap frame.
   const Eigen::Vector2d& origin() const { return origin_; }
   int width() const { return width_; }

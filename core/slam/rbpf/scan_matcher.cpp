@@ -1,5 +1,6 @@
 #include "core/slam/rbpf/scan_matcher.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -87,30 +88,41 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   return result();
 }
 
+[[gnu::always_inline]] inline double ScanMatcher::NearestSquaredAt(const grid::LogOddsGrid& map,
+                                                                   const Pose2& laser_pose, double c, double s,
+                                                                   const MatchBeams& beams, std::size_t i) const {
+  const Eigen::Vector2d& p = beams.points[i];
+  const Eigen::Vector2d& d = beams.dirs[i];
+  const Eigen::Vector2d hit(laser_pose.x + c * p.x() - s * p.y(), laser_pose.y + s * p.x() + c * p.y());
+  const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+  return NearestSquared(map, hit, dir);
+}
+
 double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const {
   return ScoreAbove(map, laser_pose, beams, -std::numeric_limits<double>::infinity());
 }
 
 double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
                                double threshold) const {
-  // The bound is tested every kBlock beams (a test costs a few instructions, a beam about 90 cycles).
+  // The bound is tested every kBlock beams (a test costs a few instructions, a beam dozens of cycles).
   // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms
   // is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum stopped here
-  // could not have passed `threshold` had it run to the end.
-  constexpr std::size_t kBlock = 16;
+  // could not have passed `threshold` had it run to the end. A block's nearest-cell searches run
+  // first and its exponentials and sum after them, in beam order: the same sum as one loop doing
+  // both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1, BM_FilterUpdate/30,
+  // 2026-12-17), since the searches' loads and the exponentials' arithmetic then overlap better.
   const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
   const double inv_sigma = 1.0 / config_.sigma;
   const std::size_t n = beams.points.size();
   const double margin = 1e-6 + 1e-15 * static_cast<double>(n) * static_cast<double>(n);
+  std::array<double, kBlock> d2;
   double score = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i % kBlock == 0 && score + static_cast<double>(n - i) + margin < threshold) return score;
-    const Eigen::Vector2d& p = beams.points[i];
-    const Eigen::Vector2d& d = beams.dirs[i];
-    const Eigen::Vector2d hit(laser_pose.x + c * p.x() - s * p.y(), laser_pose.y + s * p.x() + c * p.y());
-    const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
-    const double d2 = NearestSquared(map, hit, dir);
-    if (d2 >= 0) score += ExpNeg(d2 * inv_sigma);
+  for (std::size_t i = 0; i < n; i += kBlock) {
+    if (score + static_cast<double>(n - i) + margin < threshold) return score;
+    const std::size_t m = std::min(kBlock, n - i);
+    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, laser_pose, c, s, beams, i + j);
+    for (std::size_t j = 0; j < m; ++j)
+      if (d2[j] >= 0) score += ExpNeg(d2[j] * inv_sigma);
   }
   return score;
 }
@@ -120,19 +132,20 @@ ScanLikelihood ScanMatcher::Likelihood(const grid::LogOddsGrid& map, const Pose2
                                        const MatchBeams& beams) const {
   const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
   const double no_hit = config_.null_likelihood / config_.lsigma;
+  const std::size_t n = beams.points.size();
+  std::array<double, kBlock> d2;
   ScanLikelihood out;
-  for (std::size_t i = 0; i < beams.points.size(); ++i) {
-    const Eigen::Vector2d& p = beams.points[i];
-    const Eigen::Vector2d& d = beams.dirs[i];
-    const Eigen::Vector2d hit(laser_pose.x + c * p.x() - s * p.y(), laser_pose.y + s * p.x() + c * p.y());
-    const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
-    const double d2 = NearestSquared(map, hit, dir);
-    if (d2 >= 0) {
-      if constexpr (kWithScore) out.score += ExpNeg(d2 / config_.sigma);
-      out.log_likelihood += -d2 / config_.lsigma;
-      ++out.matched;
-    } else {
-      out.log_likelihood += no_hit;
+  for (std::size_t i = 0; i < n; i += kBlock) {
+    const std::size_t m = std::min(kBlock, n - i);
+    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, laser_pose, c, s, beams, i + j);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (d2[j] >= 0) {
+        if constexpr (kWithScore) out.score += ExpNeg(d2[j] / config_.sigma);
+        out.log_likelihood += -d2[j] / config_.lsigma;
+        ++out.matched;
+      } else {
+        out.log_likelihood += no_hit;
+      }
     }
   }
   return out;

@@ -75,8 +75,14 @@ class ScanMatcher {
                        const MatchBeams* coarse = nullptr) const;
 
  private:
+  // Beams per block of ScoreAbove and Likelihood: the nearest-cell searches of a block run before
+  // its sums (and ScoreAbove tests its bound once per block).
+  static constexpr std::size_t kBlock = 16;
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
   double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
+  // NearestSquared of beam i placed at `laser_pose` (c, s: cosine and sine of its heading).
+  double NearestSquaredAt(const grid::LogOddsGrid& map, const Pose2& laser_pose, double c, double s,
+                          const MatchBeams& beams, std::size_t i) const;
   template <bool kWithScore>
   ScanLikelihood Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
   MatcherConfig config_;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/types/beam_directions.hpp"
+
 namespace mwf::filter {
 
 FilterConfig LoadFilterConfig(config::MapReader& r) {
@@ -38,9 +40,10 @@ std::vector<bool> PersonBeams(const LaserScan& scan, const std::vector<Eigen::Ve
   std::vector<bool> marked(scan.size(), false);
   if (centres.empty()) return marked;
   const double z2 = zeta_m * zeta_m;
+  const auto dirs = BeamDirections::Of(scan);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i)) continue;
-    const Eigen::Vector2d p = scan.Point(i);
+    const Eigen::Vector2d p = dirs->Point(scan, i);
     for (const Eigen::Vector2d& c : centres)
       if ((p - c).squaredNorm() < z2) {
         marked[i] = true;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/types/beam_directions.hpp"
+
 namespace mwf::follow {
 
 namespace {
@@ -17,9 +19,10 @@ std::vector<Eigen::Vector2d> ObstaclePoints(const LaserScan& scan, const Pose2& 
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan.size());
   const Pose2::PointMap to_base = laser_in_base.Mapping();
+  const auto dirs = BeamDirections::Of(scan);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i)) continue;
-    const Eigen::Vector2d p = to_base(scan.Point(i));
+    const Eigen::Vector2d p = to_base(dirs->Point(scan, i));
     if (target_in_base && (p - *target_in_base).norm() < c.target_exclusion_radius_m) continue;
     points.push_back(p);
   }

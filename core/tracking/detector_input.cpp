@@ -1,6 +1,8 @@
 // Detector → tracker glue (paper II-A).
 #include "core/tracking/detector_input.hpp"
 
+#include "core/types/beam_directions.hpp"
+
 namespace mwf::tracking {
 
 TrackerInput MakeTrackerInput(const LaserScan& scan, const std::vector<perception::ClassifiedCluster>& clusters,
@@ -9,13 +11,14 @@ TrackerInput MakeTrackerInput(const LaserScan& scan, const std::vector<perceptio
   in.stamp_s = scan.stamp_s;
   in.scan_in_odom = scan_in_odom;
   const int n = static_cast<int>(scan.size());
+  const auto dirs = BeamDirections::Of(scan);
   for (const perception::ClassifiedCluster& c : clusters) {
     if (c.is_leg) {
       in.legs.push_back({c.centre, c.confidence});
       continue;
     }
     for (int i = std::max(0, c.first_beam); i <= c.last_beam && i < n; ++i)
-      if (scan.IsValid(static_cast<std::size_t>(i))) in.static_points.push_back(scan.Point(static_cast<std::size_t>(i)));
+      if (scan.IsValid(static_cast<std::size_t>(i))) in.static_points.push_back(dirs->Point(scan, static_cast<std::size_t>(i)));
   }
   return in;
 }

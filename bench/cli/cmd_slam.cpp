@@ -16,6 +16,7 @@
 #include "bench/cli/slam_backends.hpp"
 #include "bench/export/map_io.hpp"
 #include "bench/export/trajectory_io.hpp"
+#include "bench/run/peak_memory.hpp"
 #include "bench/run/timed_slam.hpp"
 #include "core/config/yaml_override.hpp"
 #include "core/config/yaml_reader.hpp"
@@ -158,6 +159,7 @@ void WriteMetrics(const std::string& path, const std::string& log, const std::st
   f << "{\n  \"log\": \"" << log << "\",\n  \"slam\": \"" << backend << "\",\n  \"input_scans\": " << scans
     << ",\n  \"wall_s\": " << wall_s << ",\n  \"mean_add_scan_ms\": " << mean_update_ms
     << ",\n  \"mean_processed_update_ms\": " << mean_processed_ms << ",\n  \"timed_processed_updates\": " << processed
+    << ",\n  \"peak_resident_mb\": " << run::PeakResidentMb()
     << ",\n  \"filter_enabled\": " << (pipe ? "true" : "false");
   if (pipe) {
     const pipeline::PipelineStats& ps = pipe->stats();

@@ -11,6 +11,7 @@
 #include "bench/export/trajectory_io.hpp"
 #include "bench/render/image.hpp"
 #include "bench/render/overlay.hpp"
+#include "bench/run/peak_memory.hpp"
 
 namespace fs = std::filesystem;
 
@@ -151,7 +152,8 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
     << ", \"slam_finish_s\": " << result.slam_finish_s
     << ", \"slam_processed_updates\": " << result.slam_timing.processed_updates
     << ", \"slam_mean_processed_update_ms\": " << result.slam_timing.MeanProcessedMs()
-    << ", \"slam_max_processed_update_ms\": " << 1e3 * result.slam_timing.processed_max_s << "}\n}\n";
+    << ", \"slam_max_processed_update_ms\": " << 1e3 * result.slam_timing.processed_max_s
+    << ", \"peak_resident_mb\": " << PeakResidentMb() << "}\n}\n";
   std::ofstream(dir + "metrics.json") << m.str();
 
   // Into place: replace an earlier result only now that everything is written.

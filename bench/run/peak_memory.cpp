@@ -1,0 +1,13 @@
+#include "bench/run/peak_memory.hpp"
+
+#include <sys/resource.h>
+
+namespace mwf::run {
+
+double PeakResidentMb() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+}
+
+}  // namespace mwf::run

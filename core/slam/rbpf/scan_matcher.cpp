@@ -89,13 +89,11 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
 }
 
 [[gnu::always_inline]] inline double ScanMatcher::NearestSquaredAt(const grid::LogOddsGrid& map,
-                                                                   const Pose2& laser_pose, double c, double s,
+                                                                   const Pose2::PointMap& to_map,
                                                                    const MatchBeams& beams, std::size_t i) const {
-  const Eigen::Vector2d& p = beams.points[i];
   const Eigen::Vector2d& d = beams.dirs[i];
-  const Eigen::Vector2d hit(laser_pose.x + c * p.x() - s * p.y(), laser_pose.y + s * p.x() + c * p.y());
-  const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
-  return NearestSquared(map, hit, dir);
+  const Eigen::Vector2d dir(to_map.c * d.x() - to_map.s * d.y(), to_map.s * d.x() + to_map.c * d.y());
+  return NearestSquared(map, to_map(beams.points[i]), dir);
 }
 
 double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const {
@@ -111,7 +109,7 @@ double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_
   // first and its exponentials and sum after them, in beam order: the same sum as one loop doing
   // both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1, BM_FilterUpdate/30,
   // 2026-12-17), since the searches' loads and the exponentials' arithmetic then overlap better.
-  const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
+  const Pose2::PointMap to_map = laser_pose.Mapping();
   const double inv_sigma = 1.0 / config_.sigma;
   const std::size_t n = beams.points.size();
   const double margin = 1e-6 + 1e-15 * static_cast<double>(n) * static_cast<double>(n);
@@ -120,7 +118,7 @@ double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_
   for (std::size_t i = 0; i < n; i += kBlock) {
     if (score + static_cast<double>(n - i) + margin < threshold) return score;
     const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, laser_pose, c, s, beams, i + j);
+    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, to_map, beams, i + j);
     for (std::size_t j = 0; j < m; ++j)
       if (d2[j] >= 0) score += ExpNeg(d2[j] * inv_sigma);
   }
@@ -130,14 +128,14 @@ double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_
 template <bool kWithScore>
 ScanLikelihood ScanMatcher::Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                        const MatchBeams& beams) const {
-  const double c = std::cos(laser_pose.theta), s = std::sin(laser_pose.theta);
+  const Pose2::PointMap to_map = laser_pose.Mapping();
   const double no_hit = config_.null_likelihood / config_.lsigma;
   const std::size_t n = beams.points.size();
   std::array<double, kBlock> d2;
   ScanLikelihood out;
   for (std::size_t i = 0; i < n; i += kBlock) {
     const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, laser_pose, c, s, beams, i + j);
+    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, to_map, beams, i + j);
     for (std::size_t j = 0; j < m; ++j) {
       if (d2[j] >= 0) {
         if constexpr (kWithScore) out.score += ExpNeg(d2[j] / config_.sigma);

@@ -80,9 +80,10 @@ class ScanMatcher {
   static constexpr std::size_t kBlock = 16;
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
   double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
-  // NearestSquared of beam i placed at `laser_pose` (c, s: cosine and sine of its heading).
-  double NearestSquaredAt(const grid::LogOddsGrid& map, const Pose2& laser_pose, double c, double s,
-                          const MatchBeams& beams, std::size_t i) const;
+  // NearestSquared of beam i placed by `to_map` (the laser pose's Mapping()): its end point mapped,
+  // its direction rotated.
+  double NearestSquaredAt(const grid::LogOddsGrid& map, const Pose2::PointMap& to_map, const MatchBeams& beams,
+                          std::size_t i) const;
   template <bool kWithScore>
   ScanLikelihood Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
   MatcherConfig config_;

@@ -118,6 +118,10 @@ const mwf::cli::Registrar kRun("run", [](CLI::App& app) {
                  "--set filter.zeta_m=0.3 --set perception.cluster_distance_m=0.1")
       ->allow_extra_args(false)  // one value per --set, so a scenario after it stays positional
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  c->add_option("--slam-config", a->o.slam_config,
+                 "Config file of the SLAM back end (its keys, as for mwf slam --config), applied over the scenario's "
+                 "parameters and under --set, e.g. worlds/params/rbpf_clearpath.yaml")
+      ->check(CLI::ExistingFile);
   c->add_flag("--no-bag", a->no_bag, "Do not write log.bag");
   c->add_flag("--check", a->check, "Validate the scenario and every module's parameters, print the resolved run.yaml, run nothing");
   c->add_flag("--no-images", a->no_images, "Do not render PNG images");

@@ -59,6 +59,13 @@ ResolvedRun ResolveRun(const RunOptions& options) {
   if (options.slam != "rbpf" && options.slam != "graph" && options.slam != "none")
     throw std::invalid_argument("--slam must be rbpf, graph or none, got '" + options.slam + "'");
   r.scenario = scenario::LoadScenario(options.scenario_path);
+  if (!options.slam_config.empty()) {
+    if (options.slam == "none") throw std::invalid_argument("--slam-config needs a SLAM back end (--slam rbpf or graph)");
+    for (config::Override& o : config::OverridesFromFile(options.slam_config, {options.slam})) {
+      config::ApplyOverride(r.scenario.parameters, o, "parameters");
+      r.overrides.push_back(std::move(o));
+    }
+  }
   for (const std::string& arg : options.set) {
     r.overrides.push_back(config::ParseOverride(arg));
     config::ApplyOverride(r.scenario.parameters, r.overrides.back(), "parameters");
@@ -150,6 +157,7 @@ YAML::Node RunToYaml(const ResolvedRun& r) {
   y["duration_s"] = r.scenario.duration_s;
   y["simulator"] = sim::SimConfigToYaml(r.sim);
   y["parameters"] = r.scenario.parameters ? YAML::Clone(r.scenario.parameters) : YAML::Node(YAML::NodeType::Map);
+  if (!r.options.slam_config.empty()) y["slam_config"] = std::filesystem::absolute(r.options.slam_config).string();
   if (!r.options.set.empty()) {
     YAML::Node set(YAML::NodeType::Sequence);
     for (const std::string& arg : r.options.set) set.push_back(arg);

@@ -32,6 +32,10 @@ struct RunOptions {
   // `--set SECTION.KEY=VALUE` overrides of the scenario's `parameters` (applied in order, after the
   // file's own), e.g. "filter.zeta_m=0.3" or "perception.cluster_distance_m=0.1".
   std::vector<std::string> set;
+  // `--slam-config FILE`: a config of the back end (the keys of `parameters.<slam>`, the format of
+  // `mwf slam --config`, e.g. worlds/params/rbpf_clearpath.yaml), applied over the scenario's own
+  // and under `set`.
+  std::string slam_config;
 };
 
 // A time interval [start_s, end_s) during which a sensor delivers nothing (fault injection:
@@ -56,13 +60,16 @@ struct ResolvedRun {
   follow::FollowerConfig follow;
   FaultConfig faults;
   YAML::Node slam_parameters;  // the `rbpf:` or `graph:` mapping (may be null)
-  std::vector<config::Override> overrides;  // options.set, parsed (already in scenario.parameters)
+  // options.slam_config's values and options.set, parsed (already in scenario.parameters)
+  std::vector<config::Override> overrides;
   bool follow_enabled = false;
   std::string out_dir;
 };
 
-// Loads the scenario, applies options.set to its `parameters` and resolves every module's
-// configuration. Sections of `parameters`: sim, robot, laser, odometry, driver (the simulator),
+// Loads the scenario, applies options.slam_config and then options.set to its `parameters` and
+// resolves every module's
+// configuration (a value's error names the file position or `--set` argument it came from).
+// Sections of `parameters`: sim, robot, laser, odometry, driver (the simulator),
 // perception, tracker, filter, follow, rbpf, graph, faults; any other key is an error naming it (and
 // the `--set` argument when it came from one). Also checks, before anything runs, that the exact
 // ground-truth map of the world can be made at the SLAM map's resolution and that options.gt_map_yaml

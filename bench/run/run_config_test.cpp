@@ -1,5 +1,6 @@
-// ResolveRun's `--set` overrides (RunOptions::set): applied over the scenario's own parameters,
-// recorded in run.yaml, and their errors name the argument before anything runs.
+// ResolveRun's `--set` overrides (RunOptions::set) and back-end config file (RunOptions::slam_config):
+// applied over the scenario's own parameters, recorded in run.yaml, and their errors name the
+// argument or the file position before anything runs.
 #include "bench/run/run_config.hpp"
 
 #include "bench/run/run_outputs.hpp"
@@ -60,6 +61,58 @@ TEST(RunConfig, SetErrorsNameTheArgument) {
             "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
   EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"rbpf.particles=x"}, "none")); }),
             "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
+}
+
+// A file in a scratch folder of this test.
+std::string WriteFile(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mwf_run_config_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(RunConfig, SlamConfigFileGoesOverTheScenarioAndUnderSet) {
+  RunOptions o = Options({"rbpf.particles=12"});
+  o.slam_config = WriteFile("rbpf.yaml", "particles: 10\nlinear_update_m: 0.1\nmatcher: {sigma: 0.08}\n");
+  const ResolvedRun r = ResolveRun(o);
+  EXPECT_EQ(r.slam_parameters["particles"].as<int>(), 12);  // --set wins
+  EXPECT_EQ(r.slam_parameters["linear_update_m"].as<double>(), 0.1);
+  EXPECT_EQ(r.slam_parameters["matcher"]["sigma"].as<double>(), 0.08);
+  const YAML::Node y = RunToYaml(r);
+  EXPECT_EQ(y["slam_config"].as<std::string>(), std::filesystem::absolute(o.slam_config).string());
+  EXPECT_EQ(y["parameters"]["rbpf"]["linear_update_m"].as<double>(), 0.1);
+  // For the graph back end the same file's keys go below parameters.graph.
+  RunOptions g = Options({}, "graph");
+  g.slam_config = WriteFile("graph.yaml", "submaps: {num_range_data: 35}\n");
+  EXPECT_EQ(ResolveRun(g).slam_parameters["submaps"]["num_range_data"].as<int>(), 35);
+}
+
+TEST(RunConfig, SlamConfigErrorsNameTheFilePosition) {
+  RunOptions o = Options({});
+  o.slam_config = WriteFile("bad_value.yaml", "linear_update_m: 0.1\nparticles: many\n");
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }),
+            o.slam_config + ":2:12: key 'parameters.rbpf.particles': expected a whole number, got 'many'");
+  o.slam_config = WriteFile("bad_key.yaml", "matcher:\n  sigmaa: 0.1\n");
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }).rfind(o.slam_config + ":2:11: key 'parameters.rbpf.matcher.sigmaa': unknown key", 0),
+            0u);
+  o.slam_config = WriteFile("list.yaml", "- particles\n");
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }), o.slam_config + ":1:1: expected a mapping of keys at the top");
+  o.slam_config = "/nonexistent/rbpf.yaml";
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }), "/nonexistent/rbpf.yaml: cannot open file");
+  RunOptions none = Options({}, "none");
+  none.slam_config = WriteFile("rbpf.yaml", "particles: 10\n");
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(none); }), "--slam-config needs a SLAM back end (--slam rbpf or graph)");
+}
+
+// The shipped back-end configs load as such, and the Clearpath one holds the vendor's values.
+TEST(RunConfig, ShippedSlamConfigsLoad) {
+  RunOptions o = Options({});
+  o.slam_config = std::string(MWF_SOURCE_DIR) + "/worlds/params/rbpf_clearpath.yaml";
+  const ResolvedRun r = ResolveRun(o);
+  EXPECT_EQ(r.slam_parameters["particles"].as<int>(), 10);
+  EXPECT_EQ(r.slam_parameters["max_urange_m"].as<double>(), 5.0);
+  EXPECT_EQ(r.slam_parameters["motion"]["stt"].as<double>(), 0.02);
 }
 
 // The "wrote ..." line of `mwf run` lists what the folder really holds.

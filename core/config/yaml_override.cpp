@@ -38,6 +38,7 @@ std::string Joined(const std::string& root_path, const std::vector<std::string>&
 Override ParseOverride(const std::string& arg) {
   Override o;
   o.arg = arg;
+  o.source = "--set " + arg;
   const std::size_t eq = arg.find('=');
   if (eq == std::string::npos)
     throw ConfigError("--set " + arg + ": expected KEY.PATH=VALUE, e.g. filter.zeta_m=0.3");
@@ -61,6 +62,39 @@ Override ParseOverride(const std::string& arg) {
   return o;
 }
 
+namespace {
+
+void CollectLeaves(const Document& d, const YAML::Node& n, std::vector<std::string>& keys,
+                   std::vector<Override>& out) {
+  for (const auto& kv : n) {
+    keys.push_back(kv.first.Scalar());
+    if (kv.second.IsMap()) {
+      CollectLeaves(d, kv.second, keys, out);
+    } else {
+      Override o;
+      o.arg = d.file;
+      // The position of the value (of the key when the value is empty).
+      o.source = Where(d.file, kv.second.Mark().is_null() ? kv.first : kv.second, "");
+      o.keys = keys;
+      o.value = Unmarked(kv.second);
+      out.push_back(std::move(o));
+    }
+    keys.pop_back();
+  }
+}
+
+}  // namespace
+
+std::vector<Override> OverridesFromFile(const std::string& path, const std::vector<std::string>& prefix) {
+  const Document d = LoadFile(path);
+  if (!d.root.IsMap() && !d.root.IsNull())
+    throw ConfigError(Where(d.file, d.root, "") + ": expected a mapping of keys at the top");
+  std::vector<Override> out;
+  std::vector<std::string> keys = prefix;
+  if (d.root.IsMap()) CollectLeaves(d, d.root, keys, out);
+  return out;
+}
+
 void ApplyOverride(YAML::Node& root, const Override& o, const std::string& root_path) {
   // yaml-cpp's operator[] on a non-const node returns a reference-like node; walking with
   // reset() keeps the chain pointing into `root`.
@@ -70,7 +104,7 @@ void ApplyOverride(YAML::Node& root, const Override& o, const std::string& root_
     YAML::Node next = at[o.keys[i]];
     if (!next.IsDefined() || next.IsNull()) next = YAML::Node(YAML::NodeType::Map);
     if (!next.IsMap())
-      throw ConfigError("--set " + o.arg + ": key '" + Joined(root_path, o.keys, i + 1) +
+      throw ConfigError(o.source + ": key '" + Joined(root_path, o.keys, i + 1) +
                         "' holds a value, not a mapping of keys");
     at[o.keys[i]] = next;
     YAML::Node child = at[o.keys[i]];
@@ -91,7 +125,7 @@ std::string NameOverrides(const std::string& message, const std::vector<Override
     for (std::size_t n = 1; n < o.keys.size() && !named; ++n)
       named = message.find("key '" + Joined(root_path, o.keys, n) + "'") != std::string::npos;
     // The file position in front (line 1:1 of a node built in memory) is not where the key came from.
-    if (named) return "--set " + o.arg + ": " + message.substr(message.find("key '"));
+    if (named) return o.source + ": " + message.substr(message.find("key '"));
   }
   return message;
 }

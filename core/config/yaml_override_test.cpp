@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "core/config/testing/error_of.hpp"
 
 #include "core/config/yaml_reader.hpp"
@@ -87,6 +89,31 @@ TEST(YamlOverride, MalformedArgumentsAreClearErrors) {
   Document d = LoadString("filter:\n  zeta_m: 0.35\n", "s.yaml");
   EXPECT_EQ(ErrorOf([&] { ApplyOverride(d.root, ParseOverride("filter.zeta_m.x=1"), "parameters"); }),
             "--set filter.zeta_m.x=1: key 'parameters.filter.zeta_m' holds a value, not a mapping of keys");
+}
+
+// A config file on top of another: one override per value, below the prefix, named by file position.
+TEST(YamlOverride, FileValuesBecomeOverridesNamedByTheirPosition) {
+  const std::string path = ::testing::TempDir() + "/mwf_yaml_override_test.yaml";
+  std::ofstream(path) << "particles: 10\nmatcher: {sigma: 0.1}\nfaults:\n  scan_dropouts: [[1, 2]]\nempty: {}\n";
+  const std::vector<Override> o = OverridesFromFile(path, {"rbpf"});
+  ASSERT_EQ(o.size(), 3u);  // an empty mapping sets nothing; a list is one value
+  EXPECT_EQ(o[0].keys, (std::vector<std::string>{"rbpf", "particles"}));
+  EXPECT_EQ(o[0].source, path + ":1:12");
+  EXPECT_EQ(o[1].keys, (std::vector<std::string>{"rbpf", "matcher", "sigma"}));
+  EXPECT_EQ(o[2].value[0][1].as<double>(), 2.0);
+  // Applied over a scenario's parameters, a value keeps its siblings; its errors name the file.
+  Document d = LoadString("rbpf:\n  matcher: {kernel_size: 2}\n", "s.yaml");
+  for (const Override& x : o) ApplyOverride(d.root, x, "parameters");
+  EXPECT_EQ(d.root["rbpf"]["matcher"]["kernel_size"].as<int>(), 2);
+  EXPECT_EQ(d.root["rbpf"]["matcher"]["sigma"].as<double>(), 0.1);
+  EXPECT_EQ(NameOverrides("s.yaml:1:1: key 'parameters.rbpf.particles': expected a number", o, "parameters"),
+            path + ":1:12: key 'parameters.rbpf.particles': expected a number");
+  std::ofstream(path) << "";
+  EXPECT_TRUE(OverridesFromFile(path).empty());
+  std::ofstream(path) << "3\n";
+  EXPECT_EQ(ErrorOf([&] { OverridesFromFile(path); }), path + ":1:1: expected a mapping of keys at the top");
+  std::ofstream(path) << "a: 1\na: 2\n";
+  EXPECT_NE(ErrorOf([&] { OverridesFromFile(path); }).find("duplicate"), std::string::npos);
 }
 
 }  // namespace

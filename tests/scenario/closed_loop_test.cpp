@@ -17,9 +17,9 @@ namespace {
 
 double Clock() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-// `set`: --set overrides, e.g. "rbpf.linear_update_m=0.25".
+// `set`: --set overrides, e.g. "rbpf.linear_update_m=0.25"; `slam_config`: a file of worlds/params/.
 ResolvedRun Resolve(const std::string& scenario, const std::string& slam = "rbpf", bool filter = true,
-                    const std::vector<std::string>& set = {}) {
+                    const std::vector<std::string>& set = {}, const std::string& slam_config = "") {
   RunOptions o;
   o.scenario_path = std::string(MWF_SOURCE_DIR) + "/worlds/scenarios/" + scenario;
   o.slam = slam;
@@ -27,6 +27,7 @@ ResolvedRun Resolve(const std::string& scenario, const std::string& slam = "rbpf
   o.write_bag = false;
   o.write_images = false;
   o.set = set;
+  if (!slam_config.empty()) o.slam_config = std::string(MWF_SOURCE_DIR) + "/worlds/params/" + slam_config;
   return ResolveRun(o);
 }
 
@@ -324,6 +325,34 @@ TEST(ClosedLoop, PeopleFilterKeepsAPlainCorridorFromShortening) {
   EXPECT_LT(std::abs(shortfall_m[0]), 1.0);  // seed 1: 0.68 m long
   EXPECT_GT(shortfall_m[1], 1.5);            // seed 1: 2.06 m short
   EXPECT_GT(adnn_m[1], 2.0 * adnn_m[0]);     // seed 1: 7.6 against 2.8 cm
+}
+
+// The paper's corridor result in the shipped corridor, with the rbpf settings of Clearpath's stock
+// GMapping launch (worlds/params/rbpf_clearpath.yaml: updates every 0.1 m, beams used to 5 m). Raw, the
+// leader's and the bystander's legs, a large share of the beams within 5 m, pull the matches back:
+// the map ends short and the trajectory error is about three times the filtered run's (seeds 1-5:
+// ATE 0.135-0.204 against 0.037-0.093 m, ADNN against the geometry 3.9-5.4 against 2.7-3.1 cm).
+TEST(ClosedLoop, PeopleFilterKeepsTheCorridorMapWithClearpathSettings) {
+  double adnn_m[2] = {0.0, 0.0}, shortfall_m[2] = {0.0, 0.0}, ate_m[2] = {0.0, 0.0};
+  for (const bool filter : {true, false}) {
+    const ResolvedRun run = Resolve("corridor_2_people.yaml", "rbpf", filter, {}, "rbpf_clearpath.yaml");
+    const RunResult r = RunScenario(run, {}, Clock);
+    ASSERT_TRUE(r.route_completed) << r.termination;
+    const auto [end, truth] = EndAndTruth(r);
+    ASSERT_GT(truth.x, 30.0);
+    const int k = filter ? 0 : 1;
+    shortfall_m[k] = truth.x - end.x;
+    adnn_m[k] = AdnnAgainstGeometry(run, r);
+    eval::TrajectoryErrorConfig tc;
+    tc.max_dt_s = 1e-3;
+    ate_m[k] = eval::ComputeTrajectoryError(r.truth_in_map, r.pipeline->slam()->Trajectory(), tc).ate_rmse_m;
+  }
+  RecordProperty("adnn_filtered_cm", std::to_string(100.0 * adnn_m[0]));
+  RecordProperty("adnn_raw_cm", std::to_string(100.0 * adnn_m[1]));
+  EXPECT_LT(ate_m[0], 0.5 * ate_m[1]);                // seed 1: 0.047 against 0.142 m
+  EXPECT_GT(shortfall_m[1], 0.3);                     // seed 1: 0.44 m short
+  EXPECT_LT(shortfall_m[0], shortfall_m[1] - 0.2);    // seed 1: 0.17 m short
+  EXPECT_GT(adnn_m[1], 1.25 * adnn_m[0]);             // seed 1: 3.99 against 2.72 cm
 }
 
 // Same scenario and seed → bit-identical trajectory and map (DESIGN.md "Randomness and determinism").

@@ -93,6 +93,11 @@ TEST(RunConfig, SlamConfigErrorsNameTheFilePosition) {
   o.slam_config = WriteFile("bad_value.yaml", "linear_update_m: 0.1\nparticles: many\n");
   EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }),
             o.slam_config + ":2:12: key 'parameters.rbpf.particles': expected a whole number, got 'many'");
+  // A --set of the same key is the value in effect, and the one named.
+  RunOptions both = Options({"rbpf.particles=x"});
+  both.slam_config = WriteFile("good.yaml", "particles: 10\n");
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(both); }),
+            "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
   o.slam_config = WriteFile("bad_key.yaml", "matcher:\n  sigmaa: 0.1\n");
   EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }).rfind(o.slam_config + ":2:11: key 'parameters.rbpf.matcher.sigmaa': unknown key", 0),
             0u);

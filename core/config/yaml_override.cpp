@@ -115,7 +115,9 @@ void ApplyOverride(YAML::Node& root, const Override& o, const std::string& root_
 
 std::string NameOverrides(const std::string& message, const std::vector<Override>& overrides,
                           const std::string& root_path) {
-  for (const Override& o : overrides) {
+  // The last override of a key is the one in effect (they are applied in order), so it is named.
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    const Override& o = *it;
     const std::string key = Joined(root_path, o.keys, o.keys.size());
     // The override's key or a key below it (a list element, a field of a mapping value) ...
     bool named = message.find("key '" + key + "'") != std::string::npos ||

@@ -32,9 +32,10 @@ std::vector<Override> OverridesFromFile(const std::string& path, const std::vect
 // Sets the override's value at its key path below `root` (a mapping; `root_path` names it in
 // messages, e.g. "parameters"). Throws ConfigError when a mapping on the way is another kind of node.
 void ApplyOverride(YAML::Node& root, const Override& o, const std::string& root_path = "");
-// A message that names a key at or below one of the overrides' paths ('<root_path>.<key path>'), or
-// a mapping on such a path, as "SOURCE: key '…': …" (SOURCE replaces the file position of the
-// message, which is not where the value came from); any other message unchanged.
+// A message that names a key at or below one of the overrides' paths ('<root_path>.<key path>'), or a
+// mapping on such a path, as "SOURCE: key '…': …" of the last such override (the one in effect);
+// SOURCE replaces the message's file position, which is not where the value came from. Any other
+// message is returned unchanged.
 std::string NameOverrides(const std::string& message, const std::vector<Override>& overrides,
                           const std::string& root_path = "");
 // Runs f(), which reads configuration the overrides went into; a ConfigError or

@@ -114,13 +114,14 @@ const mwf::cli::Registrar kRun("run", [](CLI::App& app) {
   c->add_option("--out", a->o.out_dir, "Run folder (default out/<scenario>/<slam>-<filtered|raw>-s<seed>)");
   c->add_option("--gt-map", a->o.gt_map_yaml, "map.yaml of the no-people run: ADNN as in the paper");
   c->add_option("--set", a->o.set,
-                 "Override a module parameter of the scenario, SECTION.KEY=VALUE (repeatable), e.g. "
+                 "Override a module parameter of the scenario (and of --slam-config), SECTION.KEY=VALUE "
+                 "(repeatable), e.g. "
                  "--set filter.zeta_m=0.3 --set perception.cluster_distance_m=0.1")
       ->allow_extra_args(false)  // one value per --set, so a scenario after it stays positional
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   c->add_option("--slam-config", a->o.slam_config,
-                 "Config file of the SLAM back end (its keys, as for mwf slam --config), applied over the scenario's "
-                 "parameters and under --set, e.g. worlds/params/rbpf_clearpath.yaml")
+                 "Config file of the SLAM back end chosen by --slam (its keys, as for mwf slam --config), applied over "
+                 "the scenario's parameters of that back end and under --set, e.g. worlds/params/rbpf_clearpath.yaml")
       ->check(CLI::ExistingFile);
   c->add_flag("--no-bag", a->no_bag, "Do not write log.bag");
   c->add_flag("--check", a->check, "Validate the scenario and every module's parameters, print the resolved run.yaml, run nothing");

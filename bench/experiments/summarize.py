@@ -3,9 +3,10 @@
 
 Reads every */metrics.json below the folder; prints a Markdown table (mean ± std over seeds) of
 ADNN against the no-people map (the paper's metric, cm), its reverse direction, ADNN against the
-exact geometry, the trajectory's ATE (which sees a map stretched along a featureless corridor, where
-the ADNN from ground truth to estimate does not), filter precision/recall, MOTA, following distance, collisions, wrong-person
-switches, route completion and real-time factor; writes summary.json beside it.
+exact geometry, the trajectory's ATE (which sees a map stretched along a featureless corridor; the
+ADNN from ground truth to estimate does not), filter precision/recall, MOTA, following distance,
+collisions, wrong-person switches, route completion and real-time factor; writes summary.json
+beside it.
 Usage: summarize.py FOLDER
 """
 import json

@@ -60,7 +60,8 @@ ResolvedRun ResolveRun(const RunOptions& options) {
     throw std::invalid_argument("--slam must be rbpf, graph or none, got '" + options.slam + "'");
   r.scenario = scenario::LoadScenario(options.scenario_path);
   if (!options.slam_config.empty()) {
-    if (options.slam == "none") throw std::invalid_argument("--slam-config needs a SLAM back end (--slam rbpf or graph)");
+    if (options.slam == "none")
+      throw std::invalid_argument("--slam-config needs a SLAM back end (--slam rbpf or graph)");
     for (config::Override& o : config::OverridesFromFile(options.slam_config, {options.slam})) {
       config::ApplyOverride(r.scenario.parameters, o, "parameters");
       r.overrides.push_back(std::move(o));

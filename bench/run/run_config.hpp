@@ -30,7 +30,7 @@ struct RunOptions {
   bool write_bag = true;
   bool write_images = true;
   // `--set SECTION.KEY=VALUE` overrides of the scenario's `parameters` (applied in order, after the
-  // file's own), e.g. "filter.zeta_m=0.3" or "perception.cluster_distance_m=0.1".
+  // file's own and slam_config's), e.g. "filter.zeta_m=0.3" or "perception.cluster_distance_m=0.1".
   std::vector<std::string> set;
   // `--slam-config FILE`: a config of the back end (the keys of `parameters.<slam>`, the format of
   // `mwf slam --config`, e.g. worlds/params/rbpf_clearpath.yaml), applied over the scenario's own
@@ -67,8 +67,8 @@ struct ResolvedRun {
 };
 
 // Loads the scenario, applies options.slam_config and then options.set to its `parameters` and
-// resolves every module's
-// configuration (a value's error names the file position or `--set` argument it came from).
+// resolves every module's configuration (a value's error names the file position or `--set` argument
+// it came from; --slam-config with --slam none is an error).
 // Sections of `parameters`: sim, robot, laser, odometry, driver (the simulator),
 // perception, tracker, filter, follow, rbpf, graph, faults; any other key is an error naming it (and
 // the `--set` argument when it came from one). Also checks, before anything runs, that the exact

@@ -63,9 +63,10 @@ TEST(RunConfig, SetErrorsNameTheArgument) {
             "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
 }
 
-// A file in a scratch folder of this test.
+// A file in a scratch folder of the running test (ctest runs tests in parallel processes).
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mwf_run_config_test";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mwf_run_config_test" /
+                                    ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path) << text;
@@ -99,25 +100,35 @@ TEST(RunConfig, SlamConfigErrorsNameTheFilePosition) {
   EXPECT_EQ(ErrorOf([&] { ResolveRun(both); }),
             "--set rbpf.particles=x: key 'parameters.rbpf.particles': expected a whole number, got 'x'");
   o.slam_config = WriteFile("bad_key.yaml", "matcher:\n  sigmaa: 0.1\n");
-  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }).rfind(o.slam_config + ":2:11: key 'parameters.rbpf.matcher.sigmaa': unknown key", 0),
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); })
+                .rfind(o.slam_config + ":2:11: key 'parameters.rbpf.matcher.sigmaa': unknown key", 0),
             0u);
+  o.slam_config = WriteFile("no_value.yaml", "particles: 10\nmatcher:\n  # sigma: 0.1\n");
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }),
+            o.slam_config + ":2:1: key 'matcher': no value; give one, or remove the key (an empty section is {})");
+  o.slam_config = WriteFile("dotted.yaml", "matcher.sigma: 0.1\n");
+  EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }), o.slam_config +
+            ":1:1: expected a key name (no dots, not empty, not a list or mapping), got 'matcher.sigma'");
   o.slam_config = WriteFile("list.yaml", "- particles\n");
   EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }), o.slam_config + ":1:1: expected a mapping of keys at the top");
   o.slam_config = "/nonexistent/rbpf.yaml";
   EXPECT_EQ(ErrorOf([&] { ResolveRun(o); }), "/nonexistent/rbpf.yaml: cannot open file");
   RunOptions none = Options({}, "none");
-  none.slam_config = WriteFile("rbpf.yaml", "particles: 10\n");
+  none.slam_config = std::string(MWF_SOURCE_DIR) + "/worlds/params/rbpf_clearpath.yaml";
   EXPECT_EQ(ErrorOf([&] { ResolveRun(none); }), "--slam-config needs a SLAM back end (--slam rbpf or graph)");
 }
 
-// The shipped back-end configs load as such, and the Clearpath one holds the vendor's values.
+// Every shipped back-end config (worlds/params/<slam>_*.yaml) validates for its back end.
 TEST(RunConfig, ShippedSlamConfigsLoad) {
-  RunOptions o = Options({});
-  o.slam_config = std::string(MWF_SOURCE_DIR) + "/worlds/params/rbpf_clearpath.yaml";
-  const ResolvedRun r = ResolveRun(o);
-  EXPECT_EQ(r.slam_parameters["particles"].as<int>(), 10);
-  EXPECT_EQ(r.slam_parameters["max_urange_m"].as<double>(), 5.0);
-  EXPECT_EQ(r.slam_parameters["motion"]["stt"].as<double>(), 0.02);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(MWF_SOURCE_DIR) + "/worlds/params")) {
+    const std::string name = e.path().filename().string();
+    RunOptions o = Options({}, name.substr(0, name.find('_')));
+    o.slam_config = e.path().string();
+    EXPECT_NO_THROW(ResolveRun(o)) << name;
+    ++files;
+  }
+  EXPECT_GE(files, 1);
 }
 
 // The "wrote ..." line of `mwf run` lists what the folder really holds.

@@ -64,17 +64,32 @@ Override ParseOverride(const std::string& arg) {
 
 namespace {
 
-void CollectLeaves(const Document& d, const YAML::Node& n, std::vector<std::string>& keys,
+// The key path of `keys` below the file's top, for messages.
+std::string FileKeyPath(const std::vector<std::string>& keys, std::size_t prefix) {
+  std::string s;
+  for (std::size_t i = prefix; i < keys.size(); ++i) s += (s.empty() ? "" : ".") + keys[i];
+  return s;
+}
+
+void CollectLeaves(const Document& d, const YAML::Node& n, std::size_t prefix, std::vector<std::string>& keys,
                    std::vector<Override>& out) {
   for (const auto& kv : n) {
-    keys.push_back(kv.first.Scalar());
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    // A key must be one name: a dotted one would read as a path here but name no key of the module.
+    if (key.empty() || key.find('.') != std::string::npos)
+      throw ConfigError(Where(d.file, kv.first, "") + ": expected a key name (no dots, not empty, not a list or "
+                        "mapping), got '" + (kv.first.IsScalar() ? key : YAML::Dump(kv.first)) + "'");
+    keys.push_back(key);
     if (kv.second.IsMap()) {
-      CollectLeaves(d, kv.second, keys, out);
+      CollectLeaves(d, kv.second, prefix, keys, out);
+    } else if (kv.second.IsNull()) {
+      // A key without a value would replace the value (or the whole section) the scenario has.
+      throw ConfigError(Where(d.file, kv.first, FileKeyPath(keys, prefix)) +
+                        ": no value; give one, or remove the key (an empty section is {})");
     } else {
       Override o;
       o.arg = d.file;
-      // The position of the value (of the key when the value is empty).
-      o.source = Where(d.file, kv.second.Mark().is_null() ? kv.first : kv.second, "");
+      o.source = Where(d.file, kv.second, "");  // the value's position
       o.keys = keys;
       o.value = Unmarked(kv.second);
       out.push_back(std::move(o));
@@ -91,7 +106,7 @@ std::vector<Override> OverridesFromFile(const std::string& path, const std::vect
     throw ConfigError(Where(d.file, d.root, "") + ": expected a mapping of keys at the top");
   std::vector<Override> out;
   std::vector<std::string> keys = prefix;
-  if (d.root.IsMap()) CollectLeaves(d, d.root, keys, out);
+  if (d.root.IsMap()) CollectLeaves(d, d.root, prefix.size(), keys, out);
   return out;
 }
 

@@ -14,7 +14,7 @@
 namespace mwf::config {
 
 struct Override {
-  std::string arg;                // as given: "filter.zeta_m=0.3" (from a file: its path)
+  std::string arg;                // as given: "filter.zeta_m=0.3" (from a file: the file's path)
   std::string source;             // how messages name it: "--set filter.zeta_m=0.3", "f.yaml:3:12"
   std::vector<std::string> keys;  // {"filter", "zeta_m"}
   YAML::Node value;               // without marks
@@ -24,10 +24,11 @@ struct Override {
 // or the value is not YAML.
 Override ParseOverride(const std::string& arg);
 // The values of a YAML config file as overrides below key path `prefix`: each value that is not a
-// mapping (a scalar, a list, a null) is one override at its key path, named by its file position, so
-// a file of `matcher: {sigma: 0.1}` sets matcher.sigma and leaves the other matcher keys as they
-// were; an empty file sets nothing. Throws ConfigError naming the file when it cannot be read, is not
-// YAML, repeats a key, or is not a mapping at the top.
+// mapping (a scalar or a list) is one override at its key path, named by its file position, so a file
+// of `matcher: {sigma: 0.1}` sets matcher.sigma and leaves the other matcher keys as they were; an
+// empty file or mapping sets nothing. Throws ConfigError naming the file (and the line, column and key
+// where there is one) when it cannot be read, is not YAML, repeats a key, is not a mapping at the
+// top, has a key that is not one plain name (empty, dotted, a list), or a key without a value.
 std::vector<Override> OverridesFromFile(const std::string& path, const std::vector<std::string>& prefix = {});
 // Sets the override's value at its key path below `root` (a mapping; `root_path` names it in
 // messages, e.g. "parameters"). Throws ConfigError when a mapping on the way is another kind of node.

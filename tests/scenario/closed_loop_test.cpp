@@ -327,11 +327,12 @@ TEST(ClosedLoop, PeopleFilterKeepsAPlainCorridorFromShortening) {
   EXPECT_GT(adnn_m[1], 2.0 * adnn_m[0]);     // seed 1: 7.6 against 2.8 cm
 }
 
-// The paper's corridor result in the shipped corridor, with the rbpf settings of Clearpath's stock
-// GMapping launch (worlds/params/rbpf_clearpath.yaml: updates every 0.1 m, beams used to 5 m). Raw, the
-// leader's and the bystander's legs, a large share of the beams within 5 m, pull the matches back:
-// the map ends short and the trajectory error is about three times the filtered run's (seeds 1-5:
-// ATE 0.135-0.204 against 0.037-0.093 m, ADNN against the geometry 3.9-5.4 against 2.7-3.1 cm).
+// The people filter's effect in the shipped corridor (the paper's Sec. III comparison, smaller than its
+// 80 -> 6 cm), with the rbpf settings of Clearpath's stock GMapping launch (worlds/params/
+// rbpf_clearpath.yaml: updates every 0.1 m, beams used to 5 m). Raw, the leader's and the bystander's
+// legs, a large share of the beams within 5 m, pull the matches back: the map ends short and the
+// trajectory error is about three times the filtered run's (seeds 1-5: ATE 0.135-0.204 against
+// 0.037-0.093 m, ADNN against the geometry 3.9-5.4 against 2.7-3.1 cm).
 TEST(ClosedLoop, PeopleFilterKeepsTheCorridorMapWithClearpathSettings) {
   double adnn_m[2] = {0.0, 0.0}, shortfall_m[2] = {0.0, 0.0}, ate_m[2] = {0.0, 0.0};
   for (const bool filter : {true, false}) {
@@ -349,6 +350,8 @@ TEST(ClosedLoop, PeopleFilterKeepsTheCorridorMapWithClearpathSettings) {
   }
   RecordProperty("adnn_filtered_cm", std::to_string(100.0 * adnn_m[0]));
   RecordProperty("adnn_raw_cm", std::to_string(100.0 * adnn_m[1]));
+  RecordProperty("ate_filtered_m", std::to_string(ate_m[0]));
+  RecordProperty("ate_raw_m", std::to_string(ate_m[1]));
   EXPECT_LT(ate_m[0], 0.5 * ate_m[1]);                // seed 1: 0.047 against 0.142 m
   EXPECT_GT(shortfall_m[1], 0.3);                     // seed 1: 0.44 m short
   EXPECT_LT(shortfall_m[0], shortfall_m[1] - 0.2);    // seed 1: 0.17 m short

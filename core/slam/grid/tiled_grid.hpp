@@ -38,6 +38,8 @@ struct Tile {
   std::array<float, kTileCells> logodds{};
   std::array<std::uint64_t, kTileSize> occupied{};
   // End-point mean and count of one cell, together so a matcher reads them with one cache line.
+  // Contract: dx = dy = 0 while count = 0 (the mean is only written with its count, which never goes
+  // back to 0), so a matcher may add the offset of a cell without end points unconditionally.
   struct HitMean {
     std::int16_t dx = 0, dy = 0;
     std::uint16_t count = 0;

@@ -311,6 +311,37 @@ TEST(LogOddsGrid, OccupancyBitsMirrorLogOdds) {
   EXPECT_EQ(a.OccupiedBits(-71, 3, 2), 0b01u);
 }
 
+// Tile::HitMean's contract, which the scan matcher relies on: a cell without end points has a zero
+// offset, whatever else was written to it (misses, Add, copies); a cell with end points has a count.
+TEST(LogOddsGrid, CellsWithoutEndPointsHaveAZeroMeanOffset) {
+  LogOddsGrid a(Config(0.05));
+  for (int i = 0; i < 60; ++i) {
+    const double t = 0.11 * i;
+    a.InsertBeam({0.03, -0.07}, {0.03 + 4.0 * std::cos(t), -0.07 + 3.0 * std::sin(t)}, i % 4 != 0);
+  }
+  a.Add(-50, 7, 2.0f);  // occupied without an end point
+  LogOddsGrid b = a;
+  for (int i = 0; i < 10; ++i) b.InsertBeam({0.0, 0.0}, {2.0 + 0.013 * i, 0.2 * i - 1.0}, true);
+  for (const LogOddsGrid* g : {&a, &b}) {
+    Eigen::Vector2i lo, hi;
+    g->Bounds(lo, hi);
+    int with_points = 0;
+    for (int y = lo.y(); y < hi.y(); ++y)
+      for (int x = lo.x(); x < hi.x(); ++x) {
+        const Tile* t = g->TileOf(x, y);
+        if (t == nullptr) continue;
+        const Tile::HitMean& m = t->hits[static_cast<std::size_t>(TileIndex(x, y))];
+        if (m.count == 0) {
+          ASSERT_EQ(m.dx, 0) << "cell " << x << ", " << y;
+          ASSERT_EQ(m.dy, 0) << "cell " << x << ", " << y;
+        }
+        with_points += m.count > 0;
+      }
+    EXPECT_GT(with_points, 30);
+  }
+  EXPECT_EQ(a.HitMean(-50, 7), a.CellCenter({-50, 7}));
+}
+
 TEST(LogOddsGrid, BadConfigIsRejected) {
   GridConfig c;
   c.resolution_m = 0.0;

@@ -54,8 +54,7 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   // Distance from the end point to the mean of the hits in cell (ix, iy) with index i of tile t.
   auto consider = [&](const grid::Tile& t, std::size_t i, int ix, int iy) {
     double ex = (ix + 0.5) * res - hit.x(), ey = (iy + 0.5) * res - hit.y();
-    // A cell without end points has dx = dy = 0 (Tile::HitMean's initial value, and the mean is only
-    // written with its count), so the centre needs no test: ex + 0.0 is ex (ex is never -0).
+    // A cell without end points has a zero offset (Tile::HitMean's contract): no test of its count.
     const grid::Tile::HitMean& m = t.hits[i];
     ex += to_m * m.dx, ey += to_m * m.dy;
     best = std::min(best, ex * ex + ey * ey);

@@ -64,13 +64,6 @@ Override ParseOverride(const std::string& arg) {
 
 namespace {
 
-// The key path of `keys` below the file's top, for messages.
-std::string FileKeyPath(const std::vector<std::string>& keys, std::size_t prefix) {
-  std::string s;
-  for (std::size_t i = prefix; i < keys.size(); ++i) s += (s.empty() ? "" : ".") + keys[i];
-  return s;
-}
-
 void CollectLeaves(const Document& d, const YAML::Node& n, std::size_t prefix, std::vector<std::string>& keys,
                    std::vector<Override>& out) {
   for (const auto& kv : n) {
@@ -84,7 +77,8 @@ void CollectLeaves(const Document& d, const YAML::Node& n, std::size_t prefix, s
       CollectLeaves(d, kv.second, prefix, keys, out);
     } else if (kv.second.IsNull()) {
       // A key without a value would replace the value (or the whole section) the scenario has.
-      throw ConfigError(Where(d.file, kv.first, FileKeyPath(keys, prefix)) +
+      const std::vector<std::string> in_file(keys.begin() + static_cast<std::ptrdiff_t>(prefix), keys.end());
+      throw ConfigError(Where(d.file, kv.first, Joined("", in_file, in_file.size())) +
                         ": no value; give one, or remove the key (an empty section is {})");
     } else {
       Override o;

@@ -41,6 +41,13 @@ double AdnnAgainstGeometry(const ResolvedRun& run, const RunResult& r) {
   return eval::ComputeAdnn(exact, est, ac).gt_to_est_m;
 }
 
+// ATE (RMSE, m) of a trajectory of the run against its ground truth.
+double Ate(const RunResult& r, const std::vector<slam::StampedPose>& est) {
+  eval::TrajectoryErrorConfig tc;
+  tc.max_dt_s = 1e-3;
+  return eval::ComputeTrajectoryError(r.truth_in_map, est, tc).ate_rmse_m;
+}
+
 // The README's main job in miniature: following the leader through the corridor while a bystander
 // walks past, mapping with the filter on.
 TEST(ClosedLoop, CorridorTwoPeopleFollowingCompletesSafely) {
@@ -249,10 +256,8 @@ TEST(ClosedLoop, RingCorridorLoopClosesUnderLargeOdometryDrift) {
   const ResolvedRun run = Resolve("ring_corridor_loop.yaml", "graph");
   const RunResult r = RunScenario(run, {}, Clock);
   ASSERT_TRUE(r.route_completed) << r.termination;
-  eval::TrajectoryErrorConfig tc;
-  tc.max_dt_s = 1e-3;
-  const double odom_ate = eval::ComputeTrajectoryError(r.truth_in_map, r.odom_in_map, tc).ate_rmse_m;
-  const double slam_ate = eval::ComputeTrajectoryError(r.truth_in_map, r.pipeline->slam()->Trajectory(), tc).ate_rmse_m;
+  const double odom_ate = Ate(r, r.odom_in_map);
+  const double slam_ate = Ate(r, r.pipeline->slam()->Trajectory());
   ::testing::Test::RecordProperty("odom_ate_m", std::to_string(odom_ate));
   ::testing::Test::RecordProperty("slam_ate_m", std::to_string(slam_ate));
   EXPECT_GT(odom_ate, 1.0);
@@ -287,10 +292,8 @@ void ExpectCorridorNotShortened(const std::vector<std::string>& set) {
   const auto [end, truth] = EndAndTruth(r);
   EXPECT_GT(truth.x, 60.0);
   EXPECT_LT(std::hypot(end.x - truth.x, end.y - truth.y), 0.25);
-  eval::TrajectoryErrorConfig tc;
-  tc.max_dt_s = 1e-3;
-  const double odom_ate = eval::ComputeTrajectoryError(r.truth_in_map, r.odom_in_map, tc).ate_rmse_m;
-  const double slam_ate = eval::ComputeTrajectoryError(r.truth_in_map, est, tc).ate_rmse_m;
+  const double odom_ate = Ate(r, r.odom_in_map);
+  const double slam_ate = Ate(r, est);
   ::testing::Test::RecordProperty("odom_ate_m", std::to_string(odom_ate));
   ::testing::Test::RecordProperty("slam_ate_m", std::to_string(slam_ate));
   EXPECT_LT(slam_ate, odom_ate + 0.05);
@@ -344,9 +347,7 @@ TEST(ClosedLoop, PeopleFilterKeepsTheCorridorMapWithClearpathSettings) {
     const int k = filter ? 0 : 1;
     shortfall_m[k] = truth.x - end.x;
     adnn_m[k] = AdnnAgainstGeometry(run, r);
-    eval::TrajectoryErrorConfig tc;
-    tc.max_dt_s = 1e-3;
-    ate_m[k] = eval::ComputeTrajectoryError(r.truth_in_map, r.pipeline->slam()->Trajectory(), tc).ate_rmse_m;
+    ate_m[k] = Ate(r, r.pipeline->slam()->Trajectory());
   }
   RecordProperty("adnn_filtered_cm", std::to_string(100.0 * adnn_m[0]));
   RecordProperty("adnn_raw_cm", std::to_string(100.0 * adnn_m[1]));

@@ -307,27 +307,43 @@ TEST(ClosedLoop, FeaturelessCorridorWithFrequentUpdatesIsHeldByTheMotionPrior) {
   ExpectCorridorNotShortened({"rbpf.linear_update_m=0.25", "rbpf.motion_prior_weight=5"});
 }
 
+// One scenario run with the people filter on ([0]) and off ([1]), rbpf: how far the estimate ends
+// short of the truth along x, the ADNN against the geometry, and the ATE (all m), also recorded as
+// test properties. Fails fatally when a route is not completed or the truth ends before min_truth_x_m.
+struct FilterComparison {
+  double shortfall_m[2] = {0.0, 0.0}, adnn_m[2] = {0.0, 0.0}, ate_m[2] = {0.0, 0.0};
+};
+void CompareFilterOnAndOff(const std::string& scenario, const std::vector<std::string>& set,
+                           const std::string& slam_config, double min_truth_x_m, FilterComparison& c) {
+  for (const bool filter : {true, false}) {
+    const ResolvedRun run = Resolve(scenario, "rbpf", filter, set, slam_config);
+    const RunResult r = RunScenario(run, {}, Clock);
+    ASSERT_TRUE(r.route_completed) << r.termination;
+    const auto [end, truth] = EndAndTruth(r);
+    ASSERT_GT(truth.x, min_truth_x_m);
+    const int k = filter ? 0 : 1;
+    c.shortfall_m[k] = truth.x - end.x;
+    c.adnn_m[k] = AdnnAgainstGeometry(run, r);
+    c.ate_m[k] = Ate(r, r.pipeline->slam()->Trajectory());
+  }
+  ::testing::Test::RecordProperty("adnn_filtered_cm", std::to_string(100.0 * c.adnn_m[0]));
+  ::testing::Test::RecordProperty("adnn_raw_cm", std::to_string(100.0 * c.adnn_m[1]));
+  ::testing::Test::RecordProperty("ate_filtered_m", std::to_string(c.ate_m[0]));
+  ::testing::Test::RecordProperty("ate_raw_m", std::to_string(c.ate_m[1]));
+}
+
 // The paper's main result (Sec. III, 2 people in a corridor: mapping error 80 cm raw, 6 cm filtered),
 // where our simulation shows it: two people walking ahead of the robot down the plain corridor, map
 // updates every 0.25 m (with the motion prior). Raw, the people's ghosts of the last update lie
 // 0.25 m behind their legs and pull each match back: the map ends metres short. Filtered, it does not.
 TEST(ClosedLoop, PeopleFilterKeepsAPlainCorridorFromShortening) {
-  double adnn_m[2] = {0.0, 0.0}, shortfall_m[2] = {0.0, 0.0};
-  for (const bool filter : {true, false}) {
-    const ResolvedRun run = Resolve("plain_corridor_2_people_abreast.yaml", "rbpf", filter,
-                                    {"rbpf.linear_update_m=0.25", "rbpf.motion_prior_weight=5"});
-    const RunResult r = RunScenario(run, {}, Clock);
-    ASSERT_TRUE(r.route_completed) << r.termination;
-    const auto [end, truth] = EndAndTruth(r);
-    ASSERT_GT(truth.x, 60.0);
-    shortfall_m[filter ? 0 : 1] = truth.x - end.x;
-    adnn_m[filter ? 0 : 1] = AdnnAgainstGeometry(run, r);
-  }
-  RecordProperty("adnn_filtered_cm", std::to_string(100.0 * adnn_m[0]));
-  RecordProperty("adnn_raw_cm", std::to_string(100.0 * adnn_m[1]));
-  EXPECT_LT(std::abs(shortfall_m[0]), 1.0);  // seed 1: 0.68 m long
-  EXPECT_GT(shortfall_m[1], 1.5);            // seed 1: 2.06 m short
-  EXPECT_GT(adnn_m[1], 2.0 * adnn_m[0]);     // seed 1: 7.6 against 2.8 cm
+  FilterComparison c;
+  CompareFilterOnAndOff("plain_corridor_2_people_abreast.yaml",
+                        {"rbpf.linear_update_m=0.25", "rbpf.motion_prior_weight=5"}, "", 60.0, c);
+  if (HasFatalFailure()) return;
+  EXPECT_LT(std::abs(c.shortfall_m[0]), 1.0);  // seed 1: 0.68 m long
+  EXPECT_GT(c.shortfall_m[1], 1.5);            // seed 1: 2.06 m short
+  EXPECT_GT(c.adnn_m[1], 2.0 * c.adnn_m[0]);   // seed 1: 7.6 against 2.8 cm
 }
 
 // The people filter's effect in the shipped corridor (the paper's Sec. III comparison, smaller than its
@@ -337,26 +353,13 @@ TEST(ClosedLoop, PeopleFilterKeepsAPlainCorridorFromShortening) {
 // trajectory error is about three times the filtered run's (seeds 1-5: ATE 0.135-0.204 against
 // 0.037-0.093 m, ADNN against the geometry 3.9-5.4 against 2.7-3.1 cm).
 TEST(ClosedLoop, PeopleFilterKeepsTheCorridorMapWithClearpathSettings) {
-  double adnn_m[2] = {0.0, 0.0}, shortfall_m[2] = {0.0, 0.0}, ate_m[2] = {0.0, 0.0};
-  for (const bool filter : {true, false}) {
-    const ResolvedRun run = Resolve("corridor_2_people.yaml", "rbpf", filter, {}, "rbpf_clearpath.yaml");
-    const RunResult r = RunScenario(run, {}, Clock);
-    ASSERT_TRUE(r.route_completed) << r.termination;
-    const auto [end, truth] = EndAndTruth(r);
-    ASSERT_GT(truth.x, 30.0);
-    const int k = filter ? 0 : 1;
-    shortfall_m[k] = truth.x - end.x;
-    adnn_m[k] = AdnnAgainstGeometry(run, r);
-    ate_m[k] = Ate(r, r.pipeline->slam()->Trajectory());
-  }
-  RecordProperty("adnn_filtered_cm", std::to_string(100.0 * adnn_m[0]));
-  RecordProperty("adnn_raw_cm", std::to_string(100.0 * adnn_m[1]));
-  RecordProperty("ate_filtered_m", std::to_string(ate_m[0]));
-  RecordProperty("ate_raw_m", std::to_string(ate_m[1]));
-  EXPECT_LT(ate_m[0], 0.5 * ate_m[1]);                // seed 1: 0.047 against 0.142 m
-  EXPECT_GT(shortfall_m[1], 0.3);                     // seed 1: 0.44 m short
-  EXPECT_LT(shortfall_m[0], shortfall_m[1] - 0.2);    // seed 1: 0.17 m short
-  EXPECT_GT(adnn_m[1], 1.25 * adnn_m[0]);             // seed 1: 3.99 against 2.72 cm
+  FilterComparison c;
+  CompareFilterOnAndOff("corridor_2_people.yaml", {}, "rbpf_clearpath.yaml", 30.0, c);
+  if (HasFatalFailure()) return;
+  EXPECT_LT(c.ate_m[0], 0.5 * c.ate_m[1]);                  // seed 1: 0.047 against 0.142 m
+  EXPECT_GT(c.shortfall_m[1], 0.3);                         // seed 1: 0.44 m short
+  EXPECT_LT(c.shortfall_m[0], c.shortfall_m[1] - 0.2);      // seed 1: 0.17 m short
+  EXPECT_GT(c.adnn_m[1], 1.25 * c.adnn_m[0]);               // seed 1: 3.99 against 2.72 cm
 }
 
 // Same scenario and seed → bit-identical trajectory and map (DESIGN.md "Randomness and determinism").

@@ -67,17 +67,18 @@ LogOddsGrid::LogOddsGrid(const GridConfig& config)
 
 std::shared_ptr<Tile> LogOddsGrid::NewTile(const Tile* copy_from) {
   budget_->Acquire();
-  std::shared_ptr<TileBudget> budget = budget_;
+  Tile* t = nullptr;
   try {
-    Tile* t = copy_from ? new Tile(*copy_from) : new Tile();
-    return std::shared_ptr<Tile>(t, [budget](Tile* p) {
-      delete p;
-      budget->Release();
-    });
+    t = copy_from ? new Tile(*copy_from) : new Tile();
   } catch (...) {
     budget_->Release();
     throw;
   }
+  // Should the control block's allocation fail, shared_ptr calls the deleter itself (which releases).
+  return std::shared_ptr<Tile>(t, [budget = budget_](Tile* p) {
+    delete p;
+    budget->Release();
+  });
 }
 
 Tile& LogOddsGrid::Writable(int tx, int ty) {

@@ -203,30 +203,41 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
     // err starts at adx − ady.
     int decision = kXMajor ? adx - 2 * ady : 2 * adx - ady;
     const int on_step = 2 * adx - 2 * ady, off_step = kXMajor ? -2 * ady : 2 * adx;
+    // Within a tile the walk moves one cell index: a major step adds `major`, a step on both axes
+    // `both`. The steps left to the tile's border are counted on each axis, as the index alone
+    // wraps into the next row instead of leaving the tile (BM_InsertScan/1 about 15 % faster than
+    // stepping two local coordinates, 2026-12-18).
+    const int major = kXMajor ? sx : sy * kTileSize, both = sx + sy * kTileSize;
     int x = from.x(), y = from.y();
     for (int n = kXMajor ? adx : ady; n > 0;) {
       const int tx = x >> kTileBits, ty = y >> kTileBits;
       Tile& t = Writable(tx, ty);
-      int lx = x & (kTileSize - 1), ly = y & (kTileSize - 1);
+      const int lmajor = (kXMajor ? x : y) & (kTileSize - 1), lminor = (kXMajor ? y : x) & (kTileSize - 1);
+      const int steps = std::min(n, (kXMajor ? sx : sy) > 0 ? kTileSize - lmajor : lmajor + 1);
+      const int minor_inside = (kXMajor ? sy : sx) > 0 ? kTileSize - 1 - lminor : lminor;  // minor steps within
+      int i = ((y & (kTileSize - 1)) << kTileBits) | (x & (kTileSize - 1));
+      int minor_steps = 0, k = 0;
       do {
-        const std::size_t i = static_cast<std::size_t>((ly << kTileBits) | lx);
-        const float before = t.logodds[i];
+        const std::size_t u = static_cast<std::size_t>(i);
+        const float before = t.logodds[u];
         const float v = std::max(before + miss, -clamp);
-        t.logodds[i] = v;
+        t.logodds[u] = v;
         // A miss only lowers the log-odds, so the bit can only clear; that is rare along a ray.
-        if (before > occ && v <= occ) SetOccupiedBit(t, lx, ly, false);
+        if (before > occ && v <= occ) SetOccupiedBit(t, i & (kTileSize - 1), i >> kTileBits, false);
         const bool minor_step = kXMajor ? decision <= 0 : decision >= 0;
         decision += minor_step ? on_step : off_step;
-        if constexpr (kXMajor) {
-          lx += sx;
-          ly += minor_step ? sy : 0;
-        } else {
-          lx += minor_step ? sx : 0;
-          ly += sy;
-        }
-      } while (--n > 0 && static_cast<unsigned>(lx | ly) < static_cast<unsigned>(kTileSize));
-      x = tx * kTileSize + lx;
-      y = ty * kTileSize + ly;
+        i += minor_step ? both : major;
+        minor_steps += minor_step;
+        ++k;
+      } while (k < steps && minor_steps <= minor_inside);
+      n -= k;
+      if constexpr (kXMajor) {
+        x += sx * k;
+        y += sy * minor_steps;
+      } else {
+        x += sx * minor_steps;
+        y += sy * k;
+      }
     }
   };
   if (adx >= ady) walk(std::true_type{});

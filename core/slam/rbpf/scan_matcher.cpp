@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -103,27 +104,46 @@ double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose,
 
 double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
                                double threshold) const {
+  return ScoreInOrder(map, laser_pose, beams, threshold, nullptr, nullptr);
+}
+
+double ScanMatcher::ScoreInOrder(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
+                                 double threshold, const std::uint32_t* order, double* terms) const {
+  if (order != nullptr && terms == nullptr)
+    throw std::invalid_argument("ScanMatcher::ScoreInOrder: an order needs a terms buffer to sum in beam order");
   // The bound is tested every kBlock beams (a test costs a few instructions, a beam dozens of cycles).
-  // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms
-  // is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum stopped here
-  // could not have passed `threshold` had it run to the end. A block's nearest-cell searches run
-  // first and its exponentials and sum after them, in beam order: the same sum as one loop doing
-  // both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1, BM_FilterUpdate/30,
-  // 2026-12-17), since the searches' loads and the exponentials' arithmetic then overlap better.
+  // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms,
+  // in any order, is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum
+  // stopped here could not have passed `threshold` had it run to the end. A block's nearest-cell
+  // searches run first and its exponentials and sum after them, in beam order: the same sum as one
+  // loop doing both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1,
+  // BM_FilterUpdate/30, 2026-12-17), since the searches' loads and the exponentials' arithmetic then
+  // overlap better.
   const Pose2::PointMap to_map = laser_pose.Mapping();
   const double inv_sigma = 1.0 / config_.sigma;
   const std::size_t n = beams.points.size();
   const double margin = 1e-6 + 1e-15 * static_cast<double>(n) * static_cast<double>(n);
   std::array<double, kBlock> d2;
+  std::array<std::size_t, kBlock> index;
   double score = 0.0;
   for (std::size_t i = 0; i < n; i += kBlock) {
     if (score + static_cast<double>(n - i) + margin < threshold) return score;
     const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, to_map, beams, i + j);
-    for (std::size_t j = 0; j < m; ++j)
-      if (d2[j] >= 0) score += ExpNeg(d2[j] * inv_sigma);
+    for (std::size_t j = 0; j < m; ++j) {
+      index[j] = order != nullptr ? order[i + j] : i + j;
+      d2[j] = NearestSquaredAt(map, to_map, beams, index[j]);
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      const double term = d2[j] >= 0 ? ExpNeg(d2[j] * inv_sigma) : 0.0;
+      if (terms != nullptr) terms[index[j]] = term;
+      score += term;  // adding a zero leaves a sum as it was, bit for bit
+    }
   }
-  return score;
+  if (order == nullptr) return score;
+  // Run to the end in another order: the sum in beam-index order (Score's value).
+  double in_order = 0.0;
+  for (std::size_t i = 0; i < n; ++i) in_order += terms[i];
+  return in_order;
 }
 
 template <bool kWithScore>
@@ -160,6 +180,36 @@ double ScanMatcher::LogLikelihood(const grid::LogOddsGrid& map, const Pose2& las
   return Likelihood<false>(map, laser_pose, beams).log_likelihood;
 }
 
+namespace {
+
+// The order in which the climb scores a move's beams: by their shortfall 1 − term at the current
+// pose, largest first. A move that loses has, with ScoreAbove's bound, lost once the beams scored so
+// far fall short of 1 by more than the current pose's whole shortfall; a beam's shortfall at a move
+// is mostly close to its shortfall at the current pose, so taking the large ones first reaches that
+// point after fewer beams (BM_FilterUpdate/30: 25 % of a losing move's beams instead of 51 %). The
+// shortfalls are ordered by bands of a factor 2^(1/8) (a float's exponent and 3 leading mantissa
+// bits; shortfalls below 2^-20 share the last band), in beam-index order within a band: a counting
+// sort, as the order is remade after every move the climb takes.
+void ProbeOrder(const std::vector<double>& terms, std::vector<std::uint32_t>& order) {
+  constexpr int kMinExponent = 127 - 20;              // float exponent bias 127
+  constexpr int kBands = (127 - kMinExponent + 1) * 8;  // shortfalls up to 1 (exponent 127)
+  auto band = [](double term) {
+    const float shortfall = static_cast<float>(std::max(0.0, 1.0 - term));
+    std::uint32_t bits;
+    std::memcpy(&bits, &shortfall, sizeof bits);
+    // Largest shortfall first: band 0.
+    return kBands - 1 - std::clamp(static_cast<int>(bits >> 20) - (kMinExponent << 3), 0, kBands - 1);
+  };
+  std::array<std::uint32_t, kBands + 1> start{};
+  for (double t : terms) ++start[static_cast<std::size_t>(band(t)) + 1];
+  for (int b = 0; b < kBands; ++b) start[static_cast<std::size_t>(b) + 1] += start[static_cast<std::size_t>(b)];
+  order.resize(terms.size());
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    order[start[static_cast<std::size_t>(band(terms[i]))]++] = static_cast<std::uint32_t>(i);
+}
+
+}  // namespace
+
 MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& initial, const MatchBeams& beams,
                                   const MatchBeams* coarse, const ClimbPenalty& penalty) const {
   MatchResult r;
@@ -169,19 +219,29 @@ MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& ini
   auto penalty_at = [&penalty](const Pose2& p) { return penalty ? penalty(p) : 0.0; };
   double current_score = 0.0, objective = 0.0;
   const MatchBeams* scored = nullptr;  // the beam set current_score is over
+  // Per beam of `scored`: its term at the current pose, at the best move so far, and at the move
+  // being scored; the probe order from the first (ProbeOrder).
+  std::vector<double> current_terms, best_terms, move_terms;
+  std::vector<std::uint32_t> order;
   double ldelta = config_.lstep, adelta = config_.astep;
   int loops = 0;
   // GMapping's loop: at each step size try the six unit moves and keep the best until none
   // improves, then halve the steps. After a move at an unchanged step, the opposite move leads back
   // to the pose just left, whose objective is below the current one, so it is not scored again (moves
-  // come in ± pairs: i ^ 1).
+  // come in ± pairs: i ^ 1). Which moves win does not depend on the order a move's beams are
+  // scored in (ScoreInOrder), only how soon a losing one stops.
   for (int level = 0; level <= config_.iterations && loops < kMaxLoops; ++level, ldelta *= 0.5, adelta *= 0.5) {
     const MatchBeams& b = coarse != nullptr && level < config_.coarse_levels ? *coarse : beams;
     if (scored != &b) {
-      current_score = Score(map, current, b);
+      current_terms.assign(b.points.size(), 0.0);
+      best_terms.assign(b.points.size(), 0.0);
+      move_terms.assign(b.points.size(), 0.0);
+      current_score = ScoreInOrder(map, current, b, -std::numeric_limits<double>::infinity(), nullptr,
+                                   current_terms.data());
       objective = current_score - penalty_at(current);
       ++r.evaluations;
       scored = &b;
+      ProbeOrder(current_terms, order);
     }
     const std::array<Pose2, 6> moves = {Pose2{ldelta, 0, 0}, Pose2{-ldelta, 0, 0}, Pose2{0, ldelta, 0},
                                         Pose2{0, -ldelta, 0}, Pose2{0, 0, adelta}, Pose2{0, 0, -adelta}};
@@ -196,18 +256,21 @@ MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& ini
         // The move wins when score > objective + its penalty, the bound ScoreAbove stops below.
         const double candidate_penalty = penalty_at(candidate);
         const double needed = objective + candidate_penalty;
-        const double sc = ScoreAbove(map, candidate, b, needed);
+        const double sc = ScoreInOrder(map, candidate, b, needed, order.data(), move_terms.data());
         ++r.evaluations;
         if (sc > needed) {
           current_score = sc;
           objective = sc - candidate_penalty;
           best_local = candidate;
           best_move = i;
+          best_terms.swap(move_terms);
         }
       }
       if (best_move < 0) break;
       current = best_local;
       last_move = best_move;
+      current_terms.swap(best_terms);
+      ProbeOrder(current_terms, order);
     }
   }
   if (scored != &beams) current_score = Score(map, current, beams);  // every level was coarse

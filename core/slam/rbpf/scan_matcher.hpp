@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -68,6 +69,14 @@ class ScanMatcher {
   // current score, and most moves fall well short at the coarse step sizes.
   double ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
                     double threshold) const;
+  // ScoreAbove over the beams taken in `order` (n beam indices, a permutation; null = 0, 1, …),
+  // recording each beam's term exp(−d²/sigma) (0 without a match) in terms[index] when `terms` (n
+  // values) is not null; an order needs `terms` (std::invalid_argument otherwise). A sum run to the
+  // end is returned in beam-index order whatever the order taken, so it is Score's bit for bit; a
+  // sum stopped by the bound is below `threshold`, and the terms of the beams not reached are left
+  // as they were. The climb (Optimize) takes the beams that score least at its current pose first.
+  double ScoreInOrder(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
+                      double threshold, const std::uint32_t* order, double* terms) const;
   // Score and log-likelihood of the beams at `laser_pose`.
   ScanLikelihood LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                     const MatchBeams& beams) const;

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "core/slam/rbpf/exp_neg.hpp"
 #include "core/slam/rbpf/sim_room_testing.hpp"
@@ -65,6 +68,38 @@ TEST(ScanMatcher, BoundedScoreAndLogLikelihoodMatchTheFullSums) {
     EXPECT_EQ(m.LogLikelihood(room.map, p, room.beams), m.LikelihoodAndScore(room.map, p, room.beams).log_likelihood);
   }
   EXPECT_GT(stopped, 100);  // most poses this far off stop early against the truth's score
+}
+
+// Scoring the beams in another order (as the climb does, ScanMatcher::Optimize) gives Score's value
+// bit for bit when the sum runs to the end, records each beam's term, and stops below the threshold
+// only when the full score is below it: at 200 poses around the truth of a room, in a random order.
+TEST(ScanMatcher, ScoreInAnyOrderMatchesTheFullSum) {
+  const testing::RoomMatchCase room = testing::MakeRoomMatchCase();
+  const ScanMatcher m{MatcherConfig{}};
+  Rng rng(5, "order");
+  const std::size_t n = room.beams.points.size();
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::vector<double> terms(n);
+  const double best = m.Score(room.map, room.truth, room.beams);
+  int stopped = 0;
+  for (int k = 0; k < 200; ++k) {
+    for (std::size_t i = n - 1; i > 0; --i)  // Fisher-Yates with the test's own stream
+      std::swap(order[i], order[static_cast<std::size_t>(rng.Uniform() * static_cast<double>(i + 1)) % (i + 1)]);
+    const Pose2 p{room.truth.x + 0.1 * rng.Uniform(-1, 1), room.truth.y + 0.1 * rng.Uniform(-1, 1),
+                  room.truth.theta + 0.1 * rng.Uniform(-1, 1)};
+    const double full = m.Score(room.map, p, room.beams);
+    EXPECT_EQ(m.ScoreInOrder(room.map, p, room.beams, -1e300, order.data(), terms.data()), full);
+    for (std::size_t i : {std::size_t{0}, n / 2, n - 1}) {
+      const MatchBeams one{{room.beams.points[i]}, {room.beams.dirs[i]}};
+      EXPECT_EQ(terms[i], m.Score(room.map, p, one));
+    }
+    const double bounded = m.ScoreInOrder(room.map, p, room.beams, best, order.data(), terms.data());
+    if (full > best) EXPECT_EQ(bounded, full);
+    else EXPECT_LT(bounded, best);
+    stopped += bounded != full;
+  }
+  EXPECT_GT(stopped, 100);
 }
 
 TEST(ScanMatcher, IgnoresTheBackSideOfAWall) {

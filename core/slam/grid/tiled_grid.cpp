@@ -208,6 +208,13 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
     // wraps into the next row instead of leaving the tile (BM_InsertScan/1 about 15 % faster than
     // stepping two local coordinates, 2026-12-18).
     const int major = kXMajor ? sx : sy * kTileSize, both = sx + sy * kTileSize;
+    // A y-major ray's cells lie a row (kTileSize floats) apart, each on a cache line of its own, and
+    // the loads of their log-odds wait on memory (30 particles' maps do not stay in cache): the cell
+    // kPrefetchCells ahead (at the ray's slope, to within a cell; wrapped into the tile near its
+    // border) is prefetched. BM_InsertScan/30 about 10 % and BM_FilterUpdate/30 about 5 % faster
+    // (2026-12-18); x-major rays walk along rows, which the hardware prefetches already.
+    constexpr int kPrefetchCells = 24;
+    const int ahead = kPrefetchCells * sy * kTileSize + (kPrefetchCells * adx / std::max(ady, 1)) * sx;
     int x = from.x(), y = from.y();
     for (int n = kXMajor ? adx : ady; n > 0;) {
       const int tx = x >> kTileBits, ty = y >> kTileBits;
@@ -219,6 +226,7 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
       int minor_steps = 0, k = 0;
       do {
         const std::size_t u = static_cast<std::size_t>(i);
+        if constexpr (!kXMajor) __builtin_prefetch(&t.logodds[static_cast<std::size_t>(i + ahead) & (kTileCells - 1)], 1);
         const float before = t.logodds[u];
         const float v = std::max(before + miss, -clamp);
         t.logodds[u] = v;

@@ -194,7 +194,7 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
   // of two constants: the same sequence of cells, with a shorter chain of dependent instructions per
   // cell than updating err (BM_InsertScan/1: 580 -> 439 µs).
   // The cells before `to` get `miss` (< 0, so only the lower clamp can apply); the walk runs tile by
-  // tile in tile-local coordinates, so the copy-on-write lookup happens once per tile entered:
+  // tile on a tile-local cell index, so the copy-on-write lookup happens once per tile entered:
   // within this call no copy of the grid can be made, so a tile made writable stays exclusively ours.
   const int adx = std::abs(to.x() - from.x()), ady = std::abs(to.y() - from.y());
   const int sx = from.x() < to.x() ? 1 : -1, sy = from.y() < to.y() ? 1 : -1;
@@ -213,8 +213,10 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
     // kPrefetchCells ahead (at the ray's slope, to within a cell; wrapped into the tile near its
     // border) is prefetched. BM_InsertScan/30 about 10 % and BM_FilterUpdate/30 about 5 % faster
     // (2026-12-18); x-major rays walk along rows, which the hardware prefetches already.
-    constexpr int kPrefetchCells = 24;
-    const int ahead = kPrefetchCells * sy * kTileSize + (kPrefetchCells * adx / std::max(ady, 1)) * sx;
+    constexpr std::int64_t kPrefetchCells = 24;
+    const int ahead = kXMajor ? 0
+                              : static_cast<int>(kPrefetchCells * sy * kTileSize +
+                                                 kPrefetchCells * adx / std::max(ady, 1) * sx);  // |ahead| < 1600
     int x = from.x(), y = from.y();
     for (int n = kXMajor ? adx : ady; n > 0;) {
       const int tx = x >> kTileBits, ty = y >> kTileBits;

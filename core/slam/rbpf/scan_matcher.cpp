@@ -109,14 +109,14 @@ double ScanMatcher::ScoreAbove(const grid::LogOddsGrid& map, const Pose2& laser_
 
 double ScanMatcher::ScoreInOrder(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
                                  double threshold, const std::uint32_t* order, double* terms) const {
-  if (order != nullptr && terms == nullptr)
+  if (order != nullptr && terms == nullptr && !beams.points.empty())
     throw std::invalid_argument("ScanMatcher::ScoreInOrder: an order needs a terms buffer to sum in beam order");
   // The bound is tested every kBlock beams (a test costs a few instructions, a beam dozens of cycles).
   // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms,
   // in any order, is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum
   // stopped here could not have passed `threshold` had it run to the end. A block's nearest-cell
-  // searches run first and its exponentials and sum after them, in beam order: the same sum as one
-  // loop doing both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1,
+  // searches run first and its exponentials and sum after them, in the order taken: the same sum as
+  // one loop doing both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1,
   // BM_FilterUpdate/30, 2026-12-17), since the searches' loads and the exponentials' arithmetic then
   // overlap better.
   const Pose2::PointMap to_map = laser_pose.Mapping();
@@ -183,13 +183,13 @@ double ScanMatcher::LogLikelihood(const grid::LogOddsGrid& map, const Pose2& las
 namespace {
 
 // The order in which the climb scores a move's beams: by their shortfall 1 − term at the current
-// pose, largest first. A move that loses has, with ScoreAbove's bound, lost once the beams scored so
-// far fall short of 1 by more than the current pose's whole shortfall; a beam's shortfall at a move
-// is mostly close to its shortfall at the current pose, so taking the large ones first reaches that
-// point after fewer beams (BM_FilterUpdate/30: 25 % of a losing move's beams instead of 51 %). The
-// shortfalls are ordered by bands of a factor 2^(1/8) (a float's exponent and 3 leading mantissa
-// bits; shortfalls below 2^-20 share the last band), in beam-index order within a band: a counting
-// sort, as the order is remade after every move the climb takes.
+// pose, largest first. A move that loses has, with ScoreInOrder's bound, lost once the beams scored
+// so far fall short of 1 by more than the current pose's whole shortfall; a beam's shortfall at a
+// move is mostly close to its shortfall at the current pose, so taking the large ones first reaches
+// that point after fewer beams (BM_FilterUpdate/30: 25 % of a losing move's beams instead of 51 %).
+// The shortfalls are sorted into bands by a float's exponent and 3 leading mantissa bits (eight
+// equal steps per octave; shortfalls below 2^-20 share the last band), in beam-index order within a
+// band: a counting sort, as the order is remade after every move the climb takes.
 void ProbeOrder(const std::vector<double>& terms, std::vector<std::uint32_t>& order) {
   constexpr int kMinExponent = 127 - 20;              // float exponent bias 127
   constexpr int kBands = (127 - kMinExponent + 1) * 8;  // shortfalls up to 1 (exponent 127)
@@ -253,7 +253,7 @@ MatchResult ScanMatcher::Optimize(const grid::LogOddsGrid& map, const Pose2& ini
         if (last_move >= 0 && i == (last_move ^ 1)) continue;
         const Pose2& m = moves[static_cast<std::size_t>(i)];
         const Pose2 candidate{current.x + m.x, current.y + m.y, WrapAngle(current.theta + m.theta)};
-        // The move wins when score > objective + its penalty, the bound ScoreAbove stops below.
+        // The move wins when score > objective + its penalty, the bound ScoreInOrder stops below.
         const double candidate_penalty = penalty_at(candidate);
         const double needed = objective + candidate_penalty;
         const double sc = ScoreInOrder(map, candidate, b, needed, order.data(), move_terms.data());

@@ -91,8 +91,8 @@ class ScanMatcher {
                        const MatchBeams* coarse = nullptr, const ClimbPenalty& penalty = {}) const;
 
  private:
-  // Beams per block of ScoreAbove and Likelihood: the nearest-cell searches of a block run before
-  // its sums (and ScoreAbove tests its bound once per block).
+  // Beams per block of ScoreInOrder (ScoreAbove, Score) and Likelihood: the nearest-cell searches of
+  // a block run before its sums (and ScoreInOrder tests its bound once per block).
   static constexpr std::size_t kBlock = 16;
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
   double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;

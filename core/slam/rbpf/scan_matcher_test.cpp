@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -71,8 +74,9 @@ TEST(ScanMatcher, BoundedScoreAndLogLikelihoodMatchTheFullSums) {
 }
 
 // Scoring the beams in another order (as the climb does, ScanMatcher::Optimize) gives Score's value
-// bit for bit when the sum runs to the end, records each beam's term, and stops below the threshold
-// only when the full score is below it: at 200 poses around the truth of a room, in a random order.
+// bit for bit when the sum runs to the end, records every beam's term, and stops below the threshold
+// only when the full score is below it, leaving the terms of the beams not reached as they were: at
+// 200 poses around the truth of a room, each in a random order.
 TEST(ScanMatcher, ScoreInAnyOrderMatchesTheFullSum) {
   const testing::RoomMatchCase room = testing::MakeRoomMatchCase();
   const ScanMatcher m{MatcherConfig{}};
@@ -80,7 +84,7 @@ TEST(ScanMatcher, ScoreInAnyOrderMatchesTheFullSum) {
   const std::size_t n = room.beams.points.size();
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
-  std::vector<double> terms(n);
+  std::vector<double> terms(n), single(n);
   const double best = m.Score(room.map, room.truth, room.beams);
   int stopped = 0;
   for (int k = 0; k < 200; ++k) {
@@ -90,16 +94,113 @@ TEST(ScanMatcher, ScoreInAnyOrderMatchesTheFullSum) {
                   room.truth.theta + 0.1 * rng.Uniform(-1, 1)};
     const double full = m.Score(room.map, p, room.beams);
     EXPECT_EQ(m.ScoreInOrder(room.map, p, room.beams, -1e300, order.data(), terms.data()), full);
-    for (std::size_t i : {std::size_t{0}, n / 2, n - 1}) {
+    for (std::size_t i = 0; i < n; ++i) {
       const MatchBeams one{{room.beams.points[i]}, {room.beams.dirs[i]}};
-      EXPECT_EQ(terms[i], m.Score(room.map, p, one));
+      single[i] = m.Score(room.map, p, one);
     }
+    EXPECT_EQ(terms, single);
+    // Thresholds next to the score itself, where the bound's margin decides.
+    EXPECT_EQ(m.ScoreInOrder(room.map, p, room.beams, full - 1e-9, order.data(), terms.data()), full);
+    EXPECT_LE(m.ScoreInOrder(room.map, p, room.beams, full, order.data(), terms.data()), full);
+    std::fill(terms.begin(), terms.end(), -1.0);
     const double bounded = m.ScoreInOrder(room.map, p, room.beams, best, order.data(), terms.data());
-    if (full > best) EXPECT_EQ(bounded, full);
-    else EXPECT_LT(bounded, best);
+    if (full > best) {
+      EXPECT_EQ(bounded, full);
+    } else {
+      EXPECT_LT(bounded, best);
+      // The beams reached hold their terms, the others still -1.
+      for (std::size_t i = 0; i < n; ++i) {
+        if (terms[i] != -1.0) {
+          EXPECT_EQ(terms[i], single[i]);
+        }
+      }
+    }
     stopped += bounded != full;
   }
   EXPECT_GT(stopped, 100);
+  EXPECT_THROW(m.ScoreInOrder(room.map, room.truth, room.beams, 0.0, order.data(), nullptr), std::invalid_argument);
+}
+
+// GMapping's climb as it was written before ScoreInOrder: every move's score in full, in beam order.
+// Optimize must reach the same pose, score and evaluation count bit for bit.
+MatchResult ReferenceClimb(const ScanMatcher& m, const grid::LogOddsGrid& map, const Pose2& initial,
+                           const MatchBeams& beams, const MatchBeams* coarse, const ClimbPenalty& penalty) {
+  const MatcherConfig& c = m.config();
+  auto penalty_at = [&penalty](const Pose2& p) { return penalty ? penalty(p) : 0.0; };
+  MatchResult r;
+  Pose2 current = initial;
+  double current_score = 0.0, objective = 0.0, ldelta = c.lstep, adelta = c.astep;
+  const MatchBeams* scored = nullptr;
+  int loops = 0;
+  for (int level = 0; level <= c.iterations && loops < 500; ++level, ldelta *= 0.5, adelta *= 0.5) {
+    const MatchBeams& b = coarse != nullptr && level < c.coarse_levels ? *coarse : beams;
+    if (scored != &b) {
+      current_score = m.Score(map, current, b);
+      objective = current_score - penalty_at(current);
+      ++r.evaluations;
+      scored = &b;
+    }
+    const std::array<Pose2, 6> moves = {Pose2{ldelta, 0, 0}, Pose2{-ldelta, 0, 0}, Pose2{0, ldelta, 0},
+                                        Pose2{0, -ldelta, 0}, Pose2{0, 0, adelta}, Pose2{0, 0, -adelta}};
+    int last_move = -1;
+    while (loops++ < 500) {
+      Pose2 best_local = current;
+      int best_move = -1;
+      for (int i = 0; i < 6; ++i) {
+        if (last_move >= 0 && i == (last_move ^ 1)) continue;
+        const Pose2& mv = moves[static_cast<std::size_t>(i)];
+        const Pose2 candidate{current.x + mv.x, current.y + mv.y, WrapAngle(current.theta + mv.theta)};
+        const double candidate_penalty = penalty_at(candidate);
+        const double sc = m.Score(map, candidate, b);
+        ++r.evaluations;
+        if (sc > objective + candidate_penalty) {
+          current_score = sc;
+          objective = sc - candidate_penalty;
+          best_local = candidate;
+          best_move = i;
+        }
+      }
+      if (best_move < 0) break;
+      current = best_local;
+      last_move = best_move;
+    }
+  }
+  if (scored != &beams) current_score = m.Score(map, current, beams);
+  r.laser_pose = current;
+  r.score = current_score;
+  return r;
+}
+
+TEST(ScanMatcher, ClimbMatchesTheFullScoreClimbBitForBit) {
+  const testing::RoomMatchCase room = testing::MakeRoomMatchCase();
+  const MatchBeams coarse = ThinBeams(room.beams, 0.1);
+  MatcherConfig with_coarse;
+  with_coarse.coarse_levels = 3;
+  const Pose2 truth = room.truth;
+  const ClimbPenalty prior = [&truth](const Pose2& p) {
+    return 40.0 * ((p.x - truth.x) * (p.x - truth.x) + (p.y - truth.y) * (p.y - truth.y)) + 5.0 * std::abs(p.theta - truth.theta);
+  };
+  Rng rng(9, "climb");
+  int moved = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Pose2 start{truth.x + 0.15 * rng.Uniform(-1, 1), truth.y + 0.15 * rng.Uniform(-1, 1),
+                      truth.theta + 0.15 * rng.Uniform(-1, 1)};
+    for (const MatcherConfig& c : {MatcherConfig{}, with_coarse}) {
+      const ScanMatcher m(c);
+      const MatchBeams* thin = c.coarse_levels > 0 ? &coarse : nullptr;
+      for (const ClimbPenalty& penalty : {ClimbPenalty{}, prior}) {
+        const MatchResult got = m.Optimize(room.map, start, room.beams, thin, penalty);
+        const MatchResult want = ReferenceClimb(m, room.map, start, room.beams, thin, penalty);
+        EXPECT_EQ(got.laser_pose.x, want.laser_pose.x);
+        EXPECT_EQ(got.laser_pose.y, want.laser_pose.y);
+        EXPECT_EQ(got.laser_pose.theta, want.laser_pose.theta);
+        EXPECT_EQ(got.score, want.score);
+        EXPECT_EQ(got.evaluations, want.evaluations);
+        moved += want.laser_pose.x != start.x;
+      }
+    }
+  }
+  EXPECT_GT(moved, 200);  // the climbs do move
 }
 
 TEST(ScanMatcher, IgnoresTheBackSideOfAWall) {

@@ -111,6 +111,14 @@ double ScanMatcher::ScoreInOrder(const grid::LogOddsGrid& map, const Pose2& lase
                                  double threshold, const std::uint32_t* order, double* terms) const {
   if (order != nullptr && terms == nullptr && !beams.points.empty())
     throw std::invalid_argument("ScanMatcher::ScoreInOrder: an order needs a terms buffer to sum in beam order");
+  // Score and ScoreAbove (no order, no terms) keep the loop without the per-beam index and store.
+  if (order == nullptr && terms == nullptr) return Sum<false>(map, laser_pose, beams, threshold, nullptr, nullptr);
+  return Sum<true>(map, laser_pose, beams, threshold, order, terms);
+}
+
+template <bool kOrdered>
+double ScanMatcher::Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
+                        double threshold, const std::uint32_t* order, double* terms) const {
   // The bound is tested every kBlock beams (a test costs a few instructions, a beam dozens of cycles).
   // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms,
   // in any order, is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum
@@ -130,16 +138,16 @@ double ScanMatcher::ScoreInOrder(const grid::LogOddsGrid& map, const Pose2& lase
     if (score + static_cast<double>(n - i) + margin < threshold) return score;
     const std::size_t m = std::min(kBlock, n - i);
     for (std::size_t j = 0; j < m; ++j) {
-      index[j] = order != nullptr ? order[i + j] : i + j;
+      index[j] = kOrdered && order != nullptr ? order[i + j] : i + j;
       d2[j] = NearestSquaredAt(map, to_map, beams, index[j]);
     }
     for (std::size_t j = 0; j < m; ++j) {
       const double term = d2[j] >= 0 ? ExpNeg(d2[j] * inv_sigma) : 0.0;
-      if (terms != nullptr) terms[index[j]] = term;
+      if constexpr (kOrdered) terms[index[j]] = term;
       score += term;  // adding a zero leaves a sum as it was, bit for bit
     }
   }
-  if (order == nullptr) return score;
+  if (!kOrdered || order == nullptr) return score;
   // Run to the end in another order: the sum in beam-index order (Score's value).
   double in_order = 0.0;
   for (std::size_t i = 0; i < n; ++i) in_order += terms[i];

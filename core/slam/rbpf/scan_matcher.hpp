@@ -100,6 +100,10 @@ class ScanMatcher {
   // its direction rotated.
   double NearestSquaredAt(const grid::LogOddsGrid& map, const Pose2::PointMap& to_map, const MatchBeams& beams,
                           std::size_t i) const;
+  // ScoreInOrder's loop; kOrdered: take `order` (when not null) and record `terms` (not null).
+  template <bool kOrdered>
+  double Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,
+             const std::uint32_t* order, double* terms) const;
   template <bool kWithScore>
   ScanLikelihood Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
   MatcherConfig config_;

@@ -205,13 +205,13 @@ void LogOddsGrid::Ray(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bo
     const int on_step = 2 * adx - 2 * ady, off_step = kXMajor ? -2 * ady : 2 * adx;
     // Within a tile the walk moves one cell index: a major step adds `major`, a step on both axes
     // `both`. The steps left to the tile's border are counted on each axis, as the index alone
-    // wraps into the next row instead of leaving the tile (BM_InsertScan/1 about 15 % faster than
-    // stepping two local coordinates, 2026-12-18).
+    // wraps into the next row instead of leaving the tile (BM_InsertScan/1 414 → 352 µs against
+    // stepping two local coordinates, lowest of 5 interleaved runs, 2026-12-18).
     const int major = kXMajor ? sx : sy * kTileSize, both = sx + sy * kTileSize;
     // A y-major ray's cells lie a row (kTileSize floats) apart, each on a cache line of its own, and
     // the loads of their log-odds wait on memory (30 particles' maps do not stay in cache): the cell
     // kPrefetchCells ahead (at the ray's slope, to within a cell; wrapped into the tile near its
-    // border) is prefetched. BM_InsertScan/30 about 10 % and BM_FilterUpdate/30 about 5 % faster
+    // border) is prefetched: BM_InsertScan/30 597 → 542 µs and BM_FilterUpdate/30 about 5 % faster
     // (2026-12-18); x-major rays walk along rows, which the hardware prefetches already.
     constexpr std::int64_t kPrefetchCells = 24;
     const int ahead = kXMajor ? 0

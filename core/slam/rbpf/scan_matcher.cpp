@@ -35,6 +35,7 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   return out;
 }
 
+template <int kKernel>
 [[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map,
                                                                  const Eigen::Vector2d& hit,
                                                                  const Eigen::Vector2d& dir) const {
@@ -48,7 +49,8 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   };
   const Eigen::Vector2i c(cell(hit.x() * inv_res), cell(hit.y() * inv_res));
   const Eigen::Vector2i f(cell(hit.x() * inv_res - dir.x()), cell(hit.y() * inv_res - dir.y()));
-  const int k = config_.kernel_size, width = 2 * k + 1;
+  const int k = kKernel == kKernelFromConfig ? config_.kernel_size : kKernel, width = 2 * k + 1;
+  const bool free_check = kKernel == kKernelFromConfig ? config_.free_check : true;
   const std::uint32_t width_mask = (std::uint32_t{1} << width) - 1;
   const double to_m = res * (1.0 / grid::Tile::kMeanScale);
   double best = std::numeric_limits<double>::infinity();
@@ -69,9 +71,24 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
     // Fast path: both kernels lie in one tile; a kernel row is a bit field of one word.
     const grid::Tile* t = map.TileOf(c.x(), c.y());
     if (t == nullptr) return -1.0;
+    if constexpr (kKernel == 1) {
+      // The 3 × 3 kernel's valid cells as one 9-bit field (bit 3·row + col), walked by one loop.
+      std::uint32_t valid = 0;
+      for (int row = 0; row < 3; ++row) {
+        const std::uint64_t bits = (t->occupied[static_cast<std::size_t>(ly - 1 + row)] >> (lx - 1)) &
+                                   ~(t->occupied[static_cast<std::size_t>(fy - 1 + row)] >> (fx - 1)) & 7u;
+        valid |= static_cast<std::uint32_t>(bits) << (3 * row);
+      }
+      for (; valid != 0; valid &= valid - 1) {
+        const int b = __builtin_ctz(valid), row = (b * 11) >> 5, col = b - 3 * row;  // b / 3, b % 3 for b < 9
+        consider(*t, static_cast<std::size_t>(((ly - 1 + row) << kTileBits) | (lx - 1 + col)), c.x() - 1 + col,
+                 c.y() - 1 + row);
+      }
+      return result();
+    }
     for (int dy = -k; dy <= k; ++dy) {
       std::uint64_t valid = (t->occupied[static_cast<std::size_t>(ly + dy)] >> (lx - k)) & width_mask;
-      if (config_.free_check) valid &= ~(t->occupied[static_cast<std::size_t>(fy + dy)] >> (fx - k));
+      if (free_check) valid &= ~(t->occupied[static_cast<std::size_t>(fy + dy)] >> (fx - k));
       for (; valid != 0; valid &= valid - 1) {
         const int col = __builtin_ctzll(valid);
         consider(*t, static_cast<std::size_t>(((ly + dy) << kTileBits) | (lx - k + col)), c.x() - k + col, c.y() + dy);
@@ -81,7 +98,7 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   }
   for (int dy = -k; dy <= k; ++dy) {
     std::uint32_t valid = map.OccupiedBits(c.x() - k, c.y() + dy, width);
-    if (config_.free_check) valid &= ~map.OccupiedBits(f.x() - k, f.y() + dy, width);
+    if (free_check) valid &= ~map.OccupiedBits(f.x() - k, f.y() + dy, width);
     for (; valid != 0; valid &= valid - 1) {
       const int ix = c.x() - k + __builtin_ctz(valid), iy = c.y() + dy;
       consider(*map.TileOf(ix, iy), static_cast<std::size_t>(grid::TileIndex(ix, iy)), ix, iy);
@@ -90,12 +107,13 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   return result();
 }
 
+template <int kKernel>
 [[gnu::always_inline]] inline double ScanMatcher::NearestSquaredAt(const grid::LogOddsGrid& map,
                                                                    const Pose2::PointMap& to_map,
                                                                    const MatchBeams& beams, std::size_t i) const {
   const Eigen::Vector2d& d = beams.dirs[i];
   const Eigen::Vector2d dir(to_map.c * d.x() - to_map.s * d.y(), to_map.s * d.x() + to_map.c * d.y());
-  return NearestSquared(map, to_map(beams.points[i]), dir);
+  return NearestSquared<kKernel>(map, to_map(beams.points[i]), dir);
 }
 
 double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const {
@@ -119,6 +137,13 @@ double ScanMatcher::ScoreInOrder(const grid::LogOddsGrid& map, const Pose2& lase
 template <bool kOrdered>
 double ScanMatcher::Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
                         double threshold, const std::uint32_t* order, double* terms) const {
+  return IsDefaultKernel() ? SumWith<kOrdered, kKernelDefault>(map, laser_pose, beams, threshold, order, terms)
+                           : SumWith<kOrdered, kKernelFromConfig>(map, laser_pose, beams, threshold, order, terms);
+}
+
+template <bool kOrdered, int kKernel>
+double ScanMatcher::SumWith(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
+                            double threshold, const std::uint32_t* order, double* terms) const {
   // The bound is tested every kBlock beams (a test costs a few instructions, a beam dozens of cycles).
   // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms,
   // in any order, is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum
@@ -139,7 +164,7 @@ double ScanMatcher::Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, c
     const std::size_t m = std::min(kBlock, n - i);
     for (std::size_t j = 0; j < m; ++j) {
       index[j] = kOrdered && order != nullptr ? order[i + j] : i + j;
-      d2[j] = NearestSquaredAt(map, to_map, beams, index[j]);
+      d2[j] = NearestSquaredAt<kKernel>(map, to_map, beams, index[j]);
     }
     for (std::size_t j = 0; j < m; ++j) {
       const double term = d2[j] >= 0 ? ExpNeg(d2[j] * inv_sigma) : 0.0;
@@ -157,6 +182,13 @@ double ScanMatcher::Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, c
 template <bool kWithScore>
 ScanLikelihood ScanMatcher::Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                        const MatchBeams& beams) const {
+  return IsDefaultKernel() ? LikelihoodWith<kWithScore, kKernelDefault>(map, laser_pose, beams)
+                           : LikelihoodWith<kWithScore, kKernelFromConfig>(map, laser_pose, beams);
+}
+
+template <bool kWithScore, int kKernel>
+ScanLikelihood ScanMatcher::LikelihoodWith(const grid::LogOddsGrid& map, const Pose2& laser_pose,
+                                           const MatchBeams& beams) const {
   const Pose2::PointMap to_map = laser_pose.Mapping();
   const double no_hit = config_.null_likelihood / config_.lsigma;
   const std::size_t n = beams.points.size();
@@ -164,7 +196,7 @@ ScanLikelihood ScanMatcher::Likelihood(const grid::LogOddsGrid& map, const Pose2
   ScanLikelihood out;
   for (std::size_t i = 0; i < n; i += kBlock) {
     const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt(map, to_map, beams, i + j);
+    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt<kKernel>(map, to_map, beams, i + j);
     for (std::size_t j = 0; j < m; ++j) {
       if (d2[j] >= 0) {
         if constexpr (kWithScore) out.score += ExpNeg(d2[j] / config_.sigma);

@@ -94,18 +94,32 @@ class ScanMatcher {
   // Beams per block of ScoreInOrder (ScoreAbove, Score) and Likelihood: the nearest-cell searches of
   // a block run before its sums (and ScoreInOrder tests its bound once per block).
   static constexpr std::size_t kBlock = 16;
+  // The nearest-cell search's kernel: kKernelFromConfig takes kernel_size and free_check from the
+  // config; kKernelDefault is GMapping's (kernel_size 1, free check on) with its constants compiled
+  // in. Both give the same values bit for bit; the loops below take the second when the config is
+  // GMapping's.
+  static constexpr int kKernelFromConfig = -1;
+  static constexpr int kKernelDefault = 1;
+  bool IsDefaultKernel() const { return config_.kernel_size == kKernelDefault && config_.free_check; }
   // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
+  template <int kKernel>
   double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
   // NearestSquared of beam i placed by `to_map` (the laser pose's Mapping()): its end point mapped,
   // its direction rotated.
+  template <int kKernel>
   double NearestSquaredAt(const grid::LogOddsGrid& map, const Pose2::PointMap& to_map, const MatchBeams& beams,
                           std::size_t i) const;
   // ScoreInOrder's loop; kOrdered: take `order` (when not null) and record `terms` (not null).
   template <bool kOrdered>
   double Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,
              const std::uint32_t* order, double* terms) const;
+  template <bool kOrdered, int kKernel>
+  double SumWith(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,
+                 const std::uint32_t* order, double* terms) const;
   template <bool kWithScore>
   ScanLikelihood Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
+  template <bool kWithScore, int kKernel>
+  ScanLikelihood LikelihoodWith(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
   MatcherConfig config_;
 };
 

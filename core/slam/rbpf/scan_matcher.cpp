@@ -35,20 +35,52 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   return out;
 }
 
+namespace {
+
+// floor(v) for v in int's range, without libm.
+inline int FloorToInt(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i);
+}
+
+}  // namespace
+
+// A block's beams placed at a pose: end points (map frame) and the cells of the end point and of
+// the point one cell back towards the sensor, as arrays, so the loop that fills them (Place) keeps
+// no per-beam state and is vectorised.
+template <std::size_t N>
+struct ScanMatcher::PlacedBeams {
+  std::array<double, N> hx, hy;
+  std::array<int, N> cx, cy, fx, fy;
+  // Places beams index[0], …, index[m − 1] by `to_map` (a laser pose's Mapping()); m ≤ N.
+  void Place(const Pose2::PointMap& to_map, double inv_res, const MatchBeams& beams, const std::size_t* index,
+             std::size_t m) {
+    for (std::size_t j = 0; j < m; ++j) {
+      const Eigen::Vector2d& p = beams.points[index[j]];
+      const Eigen::Vector2d& d = beams.dirs[index[j]];
+      // PointMap::operator() and the direction rotated by the same c, s.
+      const double x = to_map.x + to_map.c * p.x() - to_map.s * p.y();
+      const double y = to_map.y + to_map.s * p.x() + to_map.c * p.y();
+      const double dx = to_map.c * d.x() - to_map.s * d.y(), dy = to_map.s * d.x() + to_map.c * d.y();
+      hx[j] = x;
+      hy[j] = y;
+      cx[j] = FloorToInt(x * inv_res);
+      cy[j] = FloorToInt(y * inv_res);
+      fx[j] = FloorToInt(x * inv_res - dx);
+      fy[j] = FloorToInt(y * inv_res - dy);
+    }
+  }
+};
+
 template <int kKernel>
-[[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map,
-                                                                 const Eigen::Vector2d& hit,
-                                                                 const Eigen::Vector2d& dir) const {
+[[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map, double hit_x,
+                                                                 double hit_y, int c_x, int c_y, int f_x,
+                                                                 int f_y) const {
   using grid::kTileBits;
   using grid::kTileSize;
-  const double res = map.resolution(), inv_res = 1.0 / res;
-  // Cells of the end point and of the point one cell back towards the sensor (floor without libm).
-  auto cell = [](double v) {
-    const int i = static_cast<int>(v);
-    return i - (v < i);
-  };
-  const Eigen::Vector2i c(cell(hit.x() * inv_res), cell(hit.y() * inv_res));
-  const Eigen::Vector2i f(cell(hit.x() * inv_res - dir.x()), cell(hit.y() * inv_res - dir.y()));
+  const double res = map.resolution();
+  const Eigen::Vector2d hit(hit_x, hit_y);
+  const Eigen::Vector2i c(c_x, c_y), f(f_x, f_y);
   const int k = kKernel == kKernelFromConfig ? config_.kernel_size : kKernel, width = 2 * k + 1;
   const bool free_check = kKernel == kKernelFromConfig ? config_.free_check : true;
   const std::uint32_t width_mask = (std::uint32_t{1} << width) - 1;
@@ -107,15 +139,6 @@ template <int kKernel>
   return result();
 }
 
-template <int kKernel>
-[[gnu::always_inline]] inline double ScanMatcher::NearestSquaredAt(const grid::LogOddsGrid& map,
-                                                                   const Pose2::PointMap& to_map,
-                                                                   const MatchBeams& beams, std::size_t i) const {
-  const Eigen::Vector2d& d = beams.dirs[i];
-  const Eigen::Vector2d dir(to_map.c * d.x() - to_map.s * d.y(), to_map.s * d.x() + to_map.c * d.y());
-  return NearestSquared<kKernel>(map, to_map(beams.points[i]), dir);
-}
-
 double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const {
   return ScoreAbove(map, laser_pose, beams, -std::numeric_limits<double>::infinity());
 }
@@ -156,16 +179,19 @@ double ScanMatcher::SumWith(const grid::LogOddsGrid& map, const Pose2& laser_pos
   const double inv_sigma = 1.0 / config_.sigma;
   const std::size_t n = beams.points.size();
   const double margin = 1e-6 + 1e-15 * static_cast<double>(n) * static_cast<double>(n);
+  const double inv_res = 1.0 / map.resolution();
   std::array<double, kBlock> d2;
   std::array<std::size_t, kBlock> index;
+  PlacedBeams<kBlock> placed;
   double score = 0.0;
   for (std::size_t i = 0; i < n; i += kBlock) {
     if (score + static_cast<double>(n - i) + margin < threshold) return score;
     const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) {
-      index[j] = kOrdered && order != nullptr ? order[i + j] : i + j;
-      d2[j] = NearestSquaredAt<kKernel>(map, to_map, beams, index[j]);
-    }
+    for (std::size_t j = 0; j < m; ++j) index[j] = kOrdered && order != nullptr ? order[i + j] : i + j;
+    placed.Place(to_map, inv_res, beams, index.data(), m);
+    for (std::size_t j = 0; j < m; ++j)
+      d2[j] = NearestSquared<kKernel>(map, placed.hx[j], placed.hy[j], placed.cx[j], placed.cy[j], placed.fx[j],
+                                      placed.fy[j]);
     for (std::size_t j = 0; j < m; ++j) {
       const double term = d2[j] >= 0 ? ExpNeg(d2[j] * inv_sigma) : 0.0;
       if constexpr (kOrdered) terms[index[j]] = term;
@@ -192,11 +218,18 @@ ScanLikelihood ScanMatcher::LikelihoodWith(const grid::LogOddsGrid& map, const P
   const Pose2::PointMap to_map = laser_pose.Mapping();
   const double no_hit = config_.null_likelihood / config_.lsigma;
   const std::size_t n = beams.points.size();
+  const double inv_res = 1.0 / map.resolution();
   std::array<double, kBlock> d2;
+  std::array<std::size_t, kBlock> index;
+  PlacedBeams<kBlock> placed;
   ScanLikelihood out;
   for (std::size_t i = 0; i < n; i += kBlock) {
     const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) d2[j] = NearestSquaredAt<kKernel>(map, to_map, beams, i + j);
+    for (std::size_t j = 0; j < m; ++j) index[j] = i + j;
+    placed.Place(to_map, inv_res, beams, index.data(), m);
+    for (std::size_t j = 0; j < m; ++j)
+      d2[j] = NearestSquared<kKernel>(map, placed.hx[j], placed.hy[j], placed.cx[j], placed.cy[j], placed.fx[j],
+                                      placed.fy[j]);
     for (std::size_t j = 0; j < m; ++j) {
       if (d2[j] >= 0) {
         if constexpr (kWithScore) out.score += ExpNeg(d2[j] / config_.sigma);

@@ -101,14 +101,13 @@ class ScanMatcher {
   static constexpr int kKernelFromConfig = -1;
   static constexpr int kKernelDefault = 1;
   bool IsDefaultKernel() const { return config_.kernel_size == kKernelDefault && config_.free_check; }
-  // Squared distance (m²) from the end point to the nearest valid occupied cell centre, or < 0.
+  // Squared distance (m²) from the end point `hit` (map frame) in cell c to the nearest valid
+  // occupied cell's hit mean, or < 0; f is the cell one cell back from `hit` towards the sensor.
   template <int kKernel>
-  double NearestSquared(const grid::LogOddsGrid& map, const Eigen::Vector2d& hit, const Eigen::Vector2d& dir) const;
-  // NearestSquared of beam i placed by `to_map` (the laser pose's Mapping()): its end point mapped,
-  // its direction rotated.
-  template <int kKernel>
-  double NearestSquaredAt(const grid::LogOddsGrid& map, const Pose2::PointMap& to_map, const MatchBeams& beams,
-                          std::size_t i) const;
+  double NearestSquared(const grid::LogOddsGrid& map, double hit_x, double hit_y, int c_x, int c_y, int f_x,
+                        int f_y) const;
+  template <std::size_t N>
+  struct PlacedBeams;
   // ScoreInOrder's loop; kOrdered: take `order` (when not null) and record `terms` (not null).
   template <bool kOrdered>
   double Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,

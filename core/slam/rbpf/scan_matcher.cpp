@@ -52,22 +52,32 @@ template <std::size_t N>
 struct ScanMatcher::PlacedBeams {
   std::array<double, N> hx, hy;
   std::array<int, N> cx, cy, fx, fy;
-  // Places beams index[0], …, index[m − 1] by `to_map` (a laser pose's Mapping()); m ≤ N.
+  // Places beams index[0], …, index[m − 1] by `to_map` (a laser pose's Mapping()); m ≤ N. A beam's
+  // x and y are the two lanes of a vector: x = (tx + c·px) + (−s)·py is the scalar
+  // tx + c·px − s·py bit for bit (a − b is a + (−b) in IEEE arithmetic), and so for the rest.
   void Place(const Pose2::PointMap& to_map, double inv_res, const MatchBeams& beams, const std::size_t* index,
              std::size_t m) {
+    using V2d = double __attribute__((vector_size(16)));
+    using V2i = int __attribute__((vector_size(8)));
+    const V2d t{to_map.x, to_map.y}, c1{to_map.c, to_map.s}, c2{-to_map.s, to_map.c}, inv{inv_res, inv_res};
+    // floor for values in int's range: truncate, then one less where that rounded up.
+    auto floor_to_int = [](V2d v) {
+      const V2i i = __builtin_convertvector(v, V2i);
+      return i + __builtin_convertvector(v < __builtin_convertvector(i, V2d), V2i);
+    };
     for (std::size_t j = 0; j < m; ++j) {
       const Eigen::Vector2d& p = beams.points[index[j]];
       const Eigen::Vector2d& d = beams.dirs[index[j]];
-      // PointMap::operator() and the direction rotated by the same c, s.
-      const double x = to_map.x + to_map.c * p.x() - to_map.s * p.y();
-      const double y = to_map.y + to_map.s * p.x() + to_map.c * p.y();
-      const double dx = to_map.c * d.x() - to_map.s * d.y(), dy = to_map.s * d.x() + to_map.c * d.y();
-      hx[j] = x;
-      hy[j] = y;
-      cx[j] = FloorToInt(x * inv_res);
-      cy[j] = FloorToInt(y * inv_res);
-      fx[j] = FloorToInt(x * inv_res - dx);
-      fy[j] = FloorToInt(y * inv_res - dy);
+      const V2d h = (t + c1 * p.x()) + c2 * p.y();
+      const V2d u = h * inv;
+      const V2d f = u - (c1 * d.x() + c2 * d.y());
+      const V2i cu = floor_to_int(u), cf = floor_to_int(f);
+      hx[j] = h[0];
+      hy[j] = h[1];
+      cx[j] = cu[0];
+      cy[j] = cu[1];
+      fx[j] = cf[0];
+      fy[j] = cf[1];
     }
   }
 };

@@ -91,8 +91,8 @@ class ScanMatcher {
                        const MatchBeams* coarse = nullptr, const ClimbPenalty& penalty = {}) const;
 
  private:
-  // Beams per block of ScoreInOrder (ScoreAbove, Score) and Likelihood: the nearest-cell searches of
-  // a block run before its sums (and ScoreInOrder tests its bound once per block).
+  // Beams per block of ScoreInOrder (ScoreAbove, Score) and Likelihood: a block's beams are placed,
+  // then searched, then summed (and ScoreInOrder tests its bound once per block).
   static constexpr std::size_t kBlock = 16;
   // The nearest-cell search's kernel: kKernelFromConfig takes kernel_size and free_check from the
   // config; kKernelDefault is GMapping's (kernel_size 1, free check on) with its constants compiled
@@ -108,6 +108,10 @@ class ScanMatcher {
                         int f_y) const;
   template <std::size_t N>
   struct PlacedBeams;
+  // d2[j] = NearestSquared of beam index[j] placed by `to_map` (a laser pose's Mapping()), j < m ≤ kBlock.
+  template <int kKernel>
+  void SearchBlock(const grid::LogOddsGrid& map, const Pose2::PointMap& to_map, const MatchBeams& beams,
+                   const std::size_t* index, std::size_t m, double* d2) const;
   // ScoreInOrder's loop; kOrdered: take `order` (when not null) and record `terms` (not null).
   template <bool kOrdered>
   double Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,

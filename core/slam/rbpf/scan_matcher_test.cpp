@@ -323,8 +323,33 @@ double ReferenceNearestSquared(const grid::LogOddsGrid& map, const MatcherConfig
   return best;
 }
 
+// The cell-by-cell search with the matcher's own arithmetic (cells from hit · (1 / res), the offset
+// of a cell's hit mean added to the distance to its centre), for a bit-for-bit comparison: every
+// kernel path (GMapping's compiled one and the one sized by the config) must give this value.
+double ExactNearestSquared(const grid::LogOddsGrid& map, const MatcherConfig& mc, const Eigen::Vector2d& hit,
+                           const Eigen::Vector2d& dir) {
+  const double res = map.resolution(), inv_res = 1.0 / res, to_m = res * (1.0 / grid::Tile::kMeanScale);
+  const int cx = static_cast<int>(std::floor(hit.x() * inv_res)), cy = static_cast<int>(std::floor(hit.y() * inv_res));
+  const int fx = static_cast<int>(std::floor(hit.x() * inv_res - dir.x()));
+  const int fy = static_cast<int>(std::floor(hit.y() * inv_res - dir.y()));
+  const float occ = map.config().occupied_logodds;
+  double best = -1.0;
+  for (int dy = -mc.kernel_size; dy <= mc.kernel_size; ++dy)
+    for (int dx = -mc.kernel_size; dx <= mc.kernel_size; ++dx) {
+      const int ix = cx + dx, iy = cy + dy;
+      if (map.LogOdds(ix, iy) <= occ) continue;
+      if (mc.free_check && map.LogOdds(fx + dx, fy + dy) > occ) continue;
+      const grid::Tile::HitMean& m = map.TileOf(ix, iy)->hits[static_cast<std::size_t>(grid::TileIndex(ix, iy))];
+      const double ex = ((ix + 0.5) * res - hit.x()) + to_m * m.dx, ey = ((iy + 0.5) * res - hit.y()) + to_m * m.dy;
+      const double d2 = ex * ex + ey * ey;
+      if (best < 0 || d2 < best) best = d2;
+    }
+  return best;
+}
+
 // The bit-mask kernel (one tile, packed kernel, or row by row across tile borders) gives the same
-// distance as the cell-by-cell search, for kernel sizes 0-4 with and without the free check.
+// distance as the cell-by-cell search, for kernel sizes 0-4 with and without the free check: close
+// to the plain geometric one and equal bit for bit to the one with the matcher's arithmetic.
 TEST(ScanMatcher, KernelSearchEqualsCellByCellSearch) {
   grid::LogOddsGrid map(Grid(0.05));
   Rng rng(7, "kernel");
@@ -357,6 +382,9 @@ TEST(ScanMatcher, KernelSearchEqualsCellByCellSearch) {
         ASSERT_EQ(l.matched, 1) << "k " << k << " hit " << hit.transpose();
         ASSERT_NEAR(l.log_likelihood, -ref / mc.lsigma, 1e-12) << "k " << k << " hit " << hit.transpose();
         ASSERT_NEAR(m.Score(map, Pose2{}, b), std::exp(-ref / mc.sigma), 1e-12);
+        const double exact = ExactNearestSquared(map, mc, hit, b.dirs[0]);
+        ASSERT_EQ(l.log_likelihood, -exact / mc.lsigma) << "k " << k << " hit " << hit.transpose();
+        ASSERT_EQ(m.Score(map, Pose2{}, b), ExpNeg(exact * (1.0 / mc.sigma))) << "k " << k << " hit " << hit.transpose();
       }
     }
   EXPECT_GT(matched, total / 10);  // the map is dense enough that the comparison means something

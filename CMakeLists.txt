@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# No contraction of a·b + c into fused multiply-adds: floating-point results then do not depend on
+# whether the target has FMA (x86-64 baseline has none, aarch64 and -march=native builds do) or on
+# which expressions a compiler chooses to fuse, so runs stay bit for bit the same across builds, and
+# the scan matcher's vector lanes equal its scalar arithmetic (core/slam/rbpf/scan_matcher.cpp).
+add_compile_options(-ffp-contract=off)
+
 option(MWF_WERROR "Treat warnings in project code as errors" OFF)
 option(MWF_BUILD_BENCH "Build Google Benchmark programs" ON)
 

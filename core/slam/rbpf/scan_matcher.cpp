@@ -35,16 +35,6 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   return out;
 }
 
-namespace {
-
-// floor(v) for v in int's range, without libm.
-inline int FloorToInt(double v) {
-  const int i = static_cast<int>(v);
-  return i - (v < i);
-}
-
-}  // namespace
-
 // A block's beams placed at a pose: end points (map frame) and the cells of the end point and of
 // the point one cell back towards the sensor, as arrays. One loop (Place) fills them before the
 // block's nearest-cell searches, so the loads of all its beams issue together and the searches
@@ -55,8 +45,12 @@ struct ScanMatcher::PlacedBeams {
   std::array<double, N> hx, hy;
   std::array<int, N> cx, cy, fx, fy;
   // Places beams index[0], …, index[m − 1] by `to_map` (a laser pose's Mapping()); m ≤ N. A beam's
-  // x and y are the two lanes of a vector: x = (tx + c·px) + (−s)·py is the scalar
-  // tx + c·px − s·py bit for bit (a − b is a + (−b) in IEEE arithmetic), and so for the rest.
+  // x and y are the two lanes of a vector, each lane the scalar arithmetic of PointMap::operator()
+  // bit for bit: x = (tx + c·px) + (−s)·py equals tx + c·px − s·py, as (−s)·py is −(s·py) exactly
+  // (round to nearest is symmetric) and a − b is a + (−b); this needs the build's -ffp-contract=off
+  // (CMakeLists.txt), so that neither form is fused into a multiply-add. Cells are floors taken by
+  // truncation and a correction, for end points within int's range of cells (±2^31 cells, 43,000 km
+  // at 0.02 m), as before.
   void Place(const Pose2::PointMap& to_map, double inv_res, const MatchBeams& beams, const std::size_t* index,
              std::size_t m) {
     using V2d = double __attribute__((vector_size(16)));
@@ -109,7 +103,7 @@ template <int kKernel>
   auto result = [&best] { return best < std::numeric_limits<double>::infinity() ? best : -1.0; };
   const int lx = c.x() & (kTileSize - 1), ly = c.y() & (kTileSize - 1);
   const int fx = f.x() & (kTileSize - 1), fy = f.y() & (kTileSize - 1);
-  auto inside = [k](int l) { return l >= k && l < kTileSize - k; };
+  auto inside = [&](int l) { return l >= k && l < kTileSize - k; };
   if ((c.x() >> kTileBits) == (f.x() >> kTileBits) && (c.y() >> kTileBits) == (f.y() >> kTileBits) && inside(lx) &&
       inside(ly) && inside(fx) && inside(fy)) {
     // Fast path: both kernels lie in one tile; a kernel row is a bit field of one word.

@@ -349,7 +349,9 @@ double ExactNearestSquared(const grid::LogOddsGrid& map, const MatcherConfig& mc
 
 // The bit-mask kernel (one tile, packed kernel, or row by row across tile borders) gives the same
 // distance as the cell-by-cell search, for kernel sizes 0-4 with and without the free check: close
-// to the plain geometric one and equal bit for bit to the one with the matcher's arithmetic.
+// to the plain geometric one and equal bit for bit to the one with the matcher's arithmetic. (The
+// search only: the beams are placed at the identity pose; PlacementEqualsTheScalarMapping covers the
+// placing.)
 TEST(ScanMatcher, KernelSearchEqualsCellByCellSearch) {
   grid::LogOddsGrid map(Grid(0.05));
   Rng rng(7, "kernel");
@@ -388,6 +390,37 @@ TEST(ScanMatcher, KernelSearchEqualsCellByCellSearch) {
       }
     }
   EXPECT_GT(matched, total / 10);  // the map is dense enough that the comparison means something
+}
+
+// Score and LogLikelihood, whose blocks place the beams as vector lanes, equal bit for bit the sums
+// over beams placed one at a time by Pose2::PointMap and searched cell by cell, at 100 poses round the
+// room's truth (0.2 m, and 0.1 rad or any heading) with GMapping's kernel and with one of size 2.
+TEST(ScanMatcher, PlacementEqualsTheScalarMapping) {
+  const testing::RoomMatchCase room = testing::MakeRoomMatchCase();
+  Rng rng(13, "placement");
+  MatcherConfig wide;
+  wide.kernel_size = 2;
+  int matched = 0;
+  for (const MatcherConfig& mc : {MatcherConfig{}, wide}) {
+    const ScanMatcher m(mc);
+    for (int k = 0; k < 100; ++k) {
+      const Pose2 p{room.truth.x + 0.2 * rng.Uniform(-1, 1), room.truth.y + 0.2 * rng.Uniform(-1, 1),
+                    WrapAngle(room.truth.theta + (k < 80 ? 0.1 : 3.0) * rng.Uniform(-1, 1))};
+      const Pose2::PointMap to_map = p.Mapping();
+      double score = 0.0, log_likelihood = 0.0;
+      for (std::size_t i = 0; i < room.beams.points.size(); ++i) {
+        const Eigen::Vector2d& d = room.beams.dirs[i];
+        const Eigen::Vector2d dir(to_map.c * d.x() - to_map.s * d.y(), to_map.s * d.x() + to_map.c * d.y());
+        const double d2 = ExactNearestSquared(room.map, mc, to_map(room.beams.points[i]), dir);
+        score += d2 >= 0 ? ExpNeg(d2 * (1.0 / mc.sigma)) : 0.0;
+        log_likelihood += d2 >= 0 ? -d2 / mc.lsigma : mc.null_likelihood / mc.lsigma;
+        matched += d2 >= 0;
+      }
+      ASSERT_EQ(m.Score(room.map, p, room.beams), score) << "pose " << p.x << " " << p.y << " " << p.theta;
+      ASSERT_EQ(m.LogLikelihood(room.map, p, room.beams), log_likelihood);
+    }
+  }
+  EXPECT_GT(matched, 20000);  // many beams match, so the comparison means something
 }
 
 TEST(ExpNeg, MatchesLibmToTheLastBits) {

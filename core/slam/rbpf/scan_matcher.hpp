@@ -112,7 +112,8 @@ class ScanMatcher {
   template <int kKernel>
   void SearchBlock(const grid::LogOddsGrid& map, const Pose2::PointMap& to_map, const MatchBeams& beams,
                    const std::size_t* index, std::size_t m, double* d2) const;
-  // ScoreInOrder's loop; kOrdered: take `order` (when not null) and record `terms` (not null).
+  // ScoreInOrder's loop (SumWith, for the kernel IsDefaultKernel picks); kOrdered: take `order`
+  // (when not null) and record `terms` (not null). Likelihood picks LikelihoodWith's kernel likewise.
   template <bool kOrdered>
   double Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,
              const std::uint32_t* order, double* terms) const;

@@ -50,6 +50,8 @@ TwistMsg DecodeAs<TwistMsg>(std::span<const std::uint8_t> d) { return DecodeTwis
 template <>
 OdometryMsg DecodeAs<OdometryMsg>(std::span<const std::uint8_t> d) { return DecodeOdometry(d); }
 template <>
+Person DecodeAs<Person>(std::span<const std::uint8_t> d) { return DecodePerson(d); }
+template <>
 PersonArray DecodeAs<PersonArray>(std::span<const std::uint8_t> d) { return DecodePersonArray(d); }
 template <>
 BeamLabels DecodeAs<BeamLabels>(std::span<const std::uint8_t> d) { return DecodeBeamLabels(d); }
@@ -64,6 +66,8 @@ template <>
 const rosbag::MessageType& TypeOf<TwistMsg>() { return TwistType(); }
 template <>
 const rosbag::MessageType& TypeOf<OdometryMsg>() { return OdometryType(); }
+template <>
+const rosbag::MessageType& TypeOf<Person>() { return PersonType(); }
 template <>
 const rosbag::MessageType& TypeOf<PersonArray>() { return PersonArrayType(); }
 template <>
@@ -93,6 +97,9 @@ void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, c
 }
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const OdometryMsg& m) {
   bag.Write(topic, OdometryType(), time, Encode(m));
+}
+void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const Person& m) {
+  bag.Write(topic, PersonType(), time, Encode(m));
 }
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const PersonArray& m) {
   bag.Write(topic, PersonArrayType(), time, Encode(m));
@@ -125,6 +132,7 @@ template std::vector<Stamped<PoseArray>> ReadTopic<PoseArray>(const rosbag::BagR
 template std::vector<Stamped<TFMessage>> ReadTopic<TFMessage>(const rosbag::BagReader&, const std::string&);
 template std::vector<Stamped<TwistMsg>> ReadTopic<TwistMsg>(const rosbag::BagReader&, const std::string&);
 template std::vector<Stamped<OdometryMsg>> ReadTopic<OdometryMsg>(const rosbag::BagReader&, const std::string&);
+template std::vector<Stamped<Person>> ReadTopic<Person>(const rosbag::BagReader&, const std::string&);
 template std::vector<Stamped<PersonArray>> ReadTopic<PersonArray>(const rosbag::BagReader&, const std::string&);
 template std::vector<Stamped<BeamLabels>> ReadTopic<BeamLabels>(const rosbag::BagReader&, const std::string&);
 

@@ -31,6 +31,7 @@ void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, c
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const TFMessage& m);
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const TwistMsg& m);
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const OdometryMsg& m);
+void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const Person& m);
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const PersonArray& m);
 void WriteMessage(rosbag::BagWriter& bag, const std::string& topic, Time time, const BeamLabels& m);
 
@@ -40,7 +41,7 @@ std::vector<LaserScan> ReadLaserScans(const rosbag::BagReader& bag, const std::s
 // Every nav_msgs/Odometry on `topic` converted to mwf::Odometry, in time order.
 std::vector<Odometry> ReadOdometry(const rosbag::BagReader& bag, const std::string& topic);
 // Every message of type T on `topic` in time order, checked against T's type name and md5sum.
-// T is one of PoseArray, TFMessage, TwistMsg, OdometryMsg, PersonArray, BeamLabels.
+// T is one of PoseArray, TFMessage, TwistMsg, OdometryMsg, Person, PersonArray, BeamLabels.
 template <typename T>
 std::vector<Stamped<T>> ReadTopic(const rosbag::BagReader& bag, const std::string& topic);
 

@@ -26,6 +26,10 @@ void Put(RosWriter& w, const Pose& p) {
   Put(w, p.position);
   Put(w, p.orientation);
 }
+void Put(RosWriter& w, const Person& p) {
+  Put(w, p.pose);
+  w.Put(p.id);
+}
 void Put(RosWriter& w, const TwistMsg& t) {
   Put(w, t.linear);
   Put(w, t.angular);
@@ -67,6 +71,14 @@ TwistMsg GetTwist(RosReader& r) {
 }
 
 constexpr std::size_t kPoseBytes = 7 * 8;
+
+// leg_tracker/Person fields; in_array names them "people[].pose" / "people[].id" in errors.
+Person GetPerson(RosReader& r, bool in_array) {
+  Person p;
+  p.pose = GetPose(r, in_array ? "people[].pose" : "pose");
+  p.id = r.Get<std::uint32_t>(in_array ? "people[].id" : "id");
+  return p;
+}
 
 }  // namespace
 
@@ -113,14 +125,17 @@ Bytes Encode(const OdometryMsg& m) {
   return w.Take();
 }
 
+Bytes Encode(const Person& m) {
+  RosWriter w;
+  Put(w, m);
+  return w.Take();
+}
+
 Bytes Encode(const PersonArray& m) {
   RosWriter w;
   Put(w, m.header);
   w.PutLength(m.people.size());
-  for (const Person& p : m.people) {
-    Put(w, p.pose);
-    w.Put(p.id);
-  }
+  for (const Person& p : m.people) Put(w, p);
   return w.Take();
 }
 
@@ -208,15 +223,19 @@ OdometryMsg DecodeOdometry(std::span<const std::uint8_t> data) {
   return m;
 }
 
+Person DecodePerson(std::span<const std::uint8_t> data) {
+  RosReader r(data, "leg_tracker/Person");
+  const Person m = GetPerson(r, false);
+  r.ExpectEnd();
+  return m;
+}
+
 PersonArray DecodePersonArray(std::span<const std::uint8_t> data) {
   RosReader r(data, "leg_tracker/PersonArray");
   PersonArray m;
   m.header = GetHeader(r);
   m.people.resize(r.GetLength("people", kPoseBytes + 4));
-  for (Person& p : m.people) {
-    p.pose = GetPose(r, "people[].pose");
-    p.id = r.Get<std::uint32_t>("people[].id");
-  }
+  for (Person& p : m.people) p = GetPerson(r, true);
   r.ExpectEnd();
   return m;
 }

@@ -103,6 +103,7 @@ const rosbag::MessageType& PoseArrayType();    // geometry_msgs/PoseArray
 const rosbag::MessageType& TFMessageType();    // tf2_msgs/TFMessage
 const rosbag::MessageType& TwistType();        // geometry_msgs/Twist
 const rosbag::MessageType& OdometryType();     // nav_msgs/Odometry
+const rosbag::MessageType& PersonType();       // leg_tracker/Person (no header: the benchmark's truth)
 const rosbag::MessageType& PersonArrayType();  // leg_tracker/PersonArray
 const rosbag::MessageType& BeamLabelsType();   // mwf_msgs/BeamLabels
 
@@ -112,6 +113,7 @@ Bytes Encode(const PoseArray& m);
 Bytes Encode(const TFMessage& m);
 Bytes Encode(const TwistMsg& m);
 Bytes Encode(const OdometryMsg& m);
+Bytes Encode(const Person& m);
 Bytes Encode(const PersonArray& m);
 Bytes Encode(const BeamLabels& m);  // throws std::invalid_argument unless the three arrays have one size
 
@@ -122,6 +124,7 @@ PoseArray DecodePoseArray(std::span<const std::uint8_t> data);
 TFMessage DecodeTFMessage(std::span<const std::uint8_t> data);
 TwistMsg DecodeTwist(std::span<const std::uint8_t> data);
 OdometryMsg DecodeOdometry(std::span<const std::uint8_t> data);
+Person DecodePerson(std::span<const std::uint8_t> data);  // exactly 60 bytes: Pose (7 float64), uint32 id
 PersonArray DecodePersonArray(std::span<const std::uint8_t> data);
 BeamLabels DecodeBeamLabels(std::span<const std::uint8_t> data);  // also rejects arrays of unequal size
 

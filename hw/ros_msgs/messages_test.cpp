@@ -36,6 +36,9 @@ TEST(RosMd5, KnownMessageTypes) {
   // leg_tracker/PersonArray (Header header, Person[] people; Person: geometry_msgs/Pose pose, uint32 id).
   EXPECT_EQ(PersonArrayType().md5sum, RosMd5("leg_tracker/PersonArray", PersonArrayType().definition));
   EXPECT_EQ(PersonArrayType().name, "leg_tracker/PersonArray");
+  // leg_tracker/Person as recorded in leg_tracker_benchmarks (/ground_truth_people_tracks).
+  EXPECT_EQ(PersonType().name, "leg_tracker/Person");
+  EXPECT_EQ(PersonType().md5sum, "4f334171b5664340c323a1982b554a22");
 }
 
 TEST(RosMd5, ConstantsCommentsAndMissingDependencies) {
@@ -100,6 +103,17 @@ TEST(Codecs, OdometryRoundTrip) {
 TEST(Codecs, PersonArrayRoundTrip) {
   PersonArray m{MakeHeader(), {{PoseFromPose2({1.0, 2.0, 0.0}), 3}, {PoseFromPose2({-4.0, 0.5, 1.0}), 9}}};
   ExpectRoundTrip(m, DecodePersonArray);
+}
+
+TEST(Codecs, PersonRoundTripAndExactSize) {
+  const Person m{PoseFromPose2({4.76, -2.81, 0.3}), 12};
+  ExpectRoundTrip(m, DecodePerson);
+  Bytes b = Encode(m);
+  EXPECT_EQ(b.size(), 60u);
+  b.push_back(0);
+  EXPECT_THROW(DecodePerson(b), DecodeError);
+  b.resize(59);
+  EXPECT_THROW(DecodePerson(b), DecodeError);
 }
 
 TEST(Codecs, BeamLabelsRoundTrip) {

@@ -95,6 +95,10 @@ const rosbag::MessageType& OdometryType() {
   static const rosbag::MessageType t = Build("nav_msgs/Odometry");
   return t;
 }
+const rosbag::MessageType& PersonType() {
+  static const rosbag::MessageType t = Build("leg_tracker/Person");
+  return t;
+}
 const rosbag::MessageType& PersonArrayType() {
   static const rosbag::MessageType t = Build("leg_tracker/PersonArray");
   return t;

@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "bench/tracking_bench/synthetic_scene.hpp"
 #include "core/perception/leg_training.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
+#include "hw/ros_msgs/conversions.hpp"
 #include "hw/ros_msgs/ros_serialization.hpp"
 #include "hw/rosbag/bag_writer.hpp"
 
@@ -53,20 +55,47 @@ rosbag::MessageType HeaderlessPeopleType() {
           "test_msgs/PersonNoHeader[] people\n"};
 }
 
-// 8 s of the synthetic scene at 40 Hz; truth every 10th scan, with or without a header.
-std::string WriteBag(bool headerless) {
+// How the truth is written: leg_tracker/PersonArray with a header, the same without header, or one
+// leg_tracker/Person message per person (the layout of leg_tracker_benchmarks).
+enum class Truth { kArray, kHeaderless, kPerPerson };
+
+struct BagSpec {
+  Truth truth = Truth::kArray;
+  int truth_every = 1;                   // annotate every n-th scan
+  std::optional<Pose2> odom_pose;        // write /odom (child base_link) with the robot still here
+  std::optional<Pose2> mount;            // write /tf base_link -> laser
+};
+BagSpec Spec(Truth truth, int every = 1, std::optional<Pose2> odom = std::nullopt,
+             std::optional<Pose2> mount = std::nullopt) {
+  return {truth, every, odom, mount};
+}
+
+// 8 s of the synthetic scene at 40 Hz in frame "laser".
+std::string WriteBag(const BagSpec& spec) {
   // One file per test and process: ctest -j runs the tests of this program side by side.
+  static int serial = 0;
   const std::string path = ::testing::TempDir() + "/mwf_eval_" +
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-                           std::to_string(::getpid()) + (headerless ? "_nohdr.bag" : "_hdr.bag");
+                           std::to_string(::getpid()) + "_" + std::to_string(serial++) + ".bag";
   rosbag::BagWriter bag(path);
   for (int k = 0; k < 320; ++k) {
-    const LaserScan s = CastScan(SceneAt(k), 10.0 + 0.025 * k);
+    LaserScan s = CastScan(SceneAt(k), 10.0 + 0.025 * k);
+    s.frame_id = "laser";
+    if (spec.odom_pose) {
+      Odometry o;
+      o.stamp_s = s.stamp_s - 0.001;
+      o.pose = *spec.odom_pose;
+      ros_msgs::WriteOdometry(bag, "/odom", o, "odom", "/base_link");
+    }
+    if (spec.mount && k % 40 == 0) {
+      const ros_msgs::TFMessage tf{{ros_msgs::TransformFromPose2(*spec.mount, s.stamp_s, "base_link", "laser")}};
+      ros_msgs::WriteMessage(bag, "/tf", rosbag::Time::FromSec(s.stamp_s - 0.002), tf);
+    }
     ros_msgs::WriteLaserScan(bag, "/scan", s, static_cast<std::uint32_t>(k));
-    if (k % 10 != 0) continue;
+    if (k % spec.truth_every != 0) continue;
     const auto truth = TruthAt(k);
     const rosbag::Time t = rosbag::Time::FromSec(s.stamp_s + 0.001);
-    if (headerless) {
+    if (spec.truth == Truth::kHeaderless) {
       ros_msgs::RosWriter w;
       w.PutLength(truth.size());
       for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -76,6 +105,13 @@ std::string WriteBag(bool headerless) {
         w.Put(static_cast<std::uint32_t>(i + 1));
       }
       bag.Write("/truth", HeaderlessPeopleType(), t, w.Take());
+    } else if (spec.truth == Truth::kPerPerson) {
+      for (std::size_t i = 0; i < truth.size(); ++i) {
+        ros_msgs::Person p;
+        p.pose.position = {truth[i].x(), truth[i].y(), 0.0};
+        p.id = static_cast<std::uint32_t>(i + 1);
+        ros_msgs::WriteMessage(bag, "/truth", rosbag::Time::FromSec(s.stamp_s + 0.001 * static_cast<double>(i + 1)), p);
+      }
     } else {
       ros_msgs::PersonArray a;
       a.header.stamp = rosbag::Time::FromSec(s.stamp_s);
@@ -93,35 +129,91 @@ std::string WriteBag(bool headerless) {
   return path;
 }
 
-TEST(BagRun, TracksAndScoresSyntheticBagWithAndWithoutHeaders) {
-  for (bool headerless : {false, true}) {
-    BagRunOptions o;
-    o.scan_topic = "/scan";
-    o.truth_topic = "/truth";
-    o.perception.model_path = SyntheticModel();
-    const BagRunResult r = RunOnBag(WriteBag(headerless), o);
+BagRunOptions Options() {
+  BagRunOptions o;
+  o.scan_topic = "/scan";
+  o.truth_topic = "/truth";
+  o.perception.model_path = SyntheticModel();
+  return o;
+}
+
+TEST(BagRun, TracksAndScoresEveryTruthLayout) {
+  for (Truth layout : {Truth::kArray, Truth::kHeaderless, Truth::kPerPerson}) {
+    BagRunOptions o = Options();
+    const std::string bag = WriteBag(Spec(layout));
+    const BagRunResult r = RunOnBag(bag, o);
     EXPECT_EQ(r.scans.size(), 320u);
     EXPECT_EQ(r.bad_scans, 0u);
-    ASSERT_EQ(r.truth.size(), 32u);
-    EXPECT_EQ(r.truth[5].scan_index, 50u);  // both rules give the scan the truth was made for
-    EXPECT_EQ(r.mot.ground_truth, 64u);
-    // People need δ of walking to start, so the first annotated scans are misses; then tracked.
+    EXPECT_EQ(r.truth_messages, layout == Truth::kPerPerson ? 640u : 320u);
+    ASSERT_EQ(r.truth.size(), 320u);  // two Person messages after one scan are one frame
+    EXPECT_EQ(r.truth[50].scan_index, 50u);
+    EXPECT_EQ(r.truth[50].people_in_scan.size(), 2u);
+    EXPECT_EQ(r.scored.size(), 320u);
+    EXPECT_EQ(r.mot.frames, 320u);
+    EXPECT_EQ(r.mot.ground_truth, 640u);
+    // People need δ of walking to start, so the first scans are misses; then tracked.
     EXPECT_GT(r.mot.Mota(), 0.6) << r.mot.ToJson();
     EXPECT_LT(r.mot.Motp(), 0.15) << r.mot.ToJson();
     EXPECT_EQ(r.mot.id_switches, 0u) << r.mot.ToJson();
     // Only the sector of person 1 (y = 1 m ahead: bearings > 0).
     o.min_angle_rad = 0.0;
     o.max_angle_rad = M_PI;
-    EXPECT_EQ(RunOnBag(WriteBag(headerless), o).mot.ground_truth, 32u);
+    EXPECT_EQ(RunOnBag(bag, o).mot.ground_truth, 320u);
   }
 }
 
-TEST(BagRun, MissingTopicIsAClearError) {
-  BagRunOptions o;
-  o.scan_topic = "/nope";
-  o.perception.model_path = SyntheticModel();
+TEST(BagRun, ScansWithoutTruthAreScoredTheirTracksFalsePositives) {
+  const BagRunResult r = RunOnBag(WriteBag(Spec(Truth::kPerPerson, 10)), Options());
+  EXPECT_EQ(r.truth.size(), 32u);
+  EXPECT_EQ(r.mot.frames, 320u);
+  EXPECT_EQ(r.mot.ground_truth, 64u);
+  std::size_t fp_without_truth = 0;
+  for (const ScoredFrame& f : r.scored)
+    if (f.scan_index % 10 != 0)
+      for (const MotEvent& e : f.events) {
+        EXPECT_EQ(e.kind, MotEventKind::kFalsePositive);
+        ++fp_without_truth;
+      }
+  EXPECT_GT(fp_without_truth, 300u);  // two tracked people in most of the 288 scans without truth
+  EXPECT_GE(r.mot.false_positives, fp_without_truth);
+}
+
+TEST(BagRun, LaserMountFromTfOrOptionOrAClearError) {
+  const Pose2 robot{3.0, -1.0, 0.4}, mount{0.85, 0.235, 0.7348};
+  BagRunOptions o = Options();
+  o.odom_topic = "/odom";
+  const BagRunResult r = RunOnBag(WriteBag(Spec(Truth::kArray, 1, robot, mount)), o);
+  EXPECT_NEAR(r.laser_in_base.x, mount.x, 1e-9);
+  EXPECT_NEAR(r.laser_in_base.theta, mount.theta, 1e-9);
+  EXPECT_NE(r.mount_source.find("/tf: base_link -> laser"), std::string::npos) << r.mount_source;
+  const Pose2 want = robot * mount;
+  EXPECT_NEAR(r.frames[100].scan_in_odom.x, want.x, 1e-6);
+  EXPECT_NEAR(r.frames[100].scan_in_odom.y, want.y, 1e-6);
+  EXPECT_NEAR(r.frames[100].scan_in_odom.theta, want.theta, 1e-6);
+  EXPECT_GT(r.mot.Mota(), 0.6) << r.mot.ToJson();  // scored back in the laser frame
+  // No /tf: an error naming both frames and the option.
+  const std::string no_tf = WriteBag(Spec(Truth::kArray, 1, robot));
   try {
-    RunOnBag(WriteBag(false), o);
+    RunOnBag(no_tf, o);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("no /tf or /tf_static chain from 'base_link' (child frame of /odom) to 'laser'"),
+              std::string::npos) << w;
+    EXPECT_NE(w.find("--laser-pose"), std::string::npos) << w;
+  }
+  // The option wins.
+  o.laser_in_base = Pose2{0.1, 0.0, 0.0};
+  const BagRunResult g = RunOnBag(no_tf, o);
+  EXPECT_NEAR(g.frames[0].scan_in_odom.x, (robot * *o.laser_in_base).x, 1e-6);
+  EXPECT_NE(g.mount_source.find("--laser-pose"), std::string::npos);
+}
+
+TEST(BagRun, MissingTopicIsAClearError) {
+  BagRunOptions o = Options();
+  o.scan_topic = "/nope";
+  try {
+    RunOnBag(WriteBag(Spec(Truth::kArray)), o);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no topic '/nope'"), std::string::npos) << e.what();

@@ -1,27 +1,23 @@
-// `mwf track BAG --scan-topic T [--odom-topic O] [--model M] [--config YAML] [--out DIR]`: runs the
-// leg detector and the person tracker (paper II-A) over a recorded bag and writes DIR/tracks.csv
-// and DIR/tracks.png (scans and people trajectories).
+// `mwf track BAG --scan-topic T [--odom-topic O [--laser-pose X Y THETA]] [--model M] [--config YAML]
+// [--out DIR]`: runs the leg detector and the person tracker (paper II-A) over a recorded bag and
+// writes DIR/tracks.csv and DIR/tracks.png (scans and people trajectories).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <set>
 
 #include "bench/cli/command.hpp"
-#include "bench/eval_tracking/bag_outputs.hpp"
-#include "bench/eval_tracking/bag_run.hpp"
+#include "bench/eval_tracking/bag_cli.hpp"
 
 namespace {
 
 struct Args {
-  std::string bag, config, out = ".";
-  mwf::eval_tracking::BagRunOptions o;
-  std::string model;
+  mwf::eval_tracking::BagCliArgs in;
+  std::string out = ".";
 };
 
-void Run(Args a) {
-  if (!a.config.empty()) mwf::eval_tracking::LoadRunConfig(a.config, a.o);
-  if (!a.model.empty()) a.o.perception.model_path = a.model;
-  const auto r = mwf::eval_tracking::RunOnBag(a.bag, a.o);
+void Run(const Args& a) {
+  const auto r = mwf::eval_tracking::RunOnBag(a.in.bag, mwf::eval_tracking::ResolveBagCliArgs(a.in));
   std::filesystem::create_directories(a.out);
   const std::string csv = a.out + "/tracks.csv", png = a.out + "/tracks.png";
   mwf::eval_tracking::WriteTracksCsv(r, csv);
@@ -34,22 +30,19 @@ void Run(Args a) {
   }
   const auto& st = r.tracker_stats;
   std::printf("model: %s\n", r.model_path.c_str());
+  std::printf("laser mount: %s\n", r.mount_source.c_str());
   std::printf("scans: %zu used, %zu bad (skipped), %llu skipped by the tracker (time), %llu resets\n",
               r.scans.size(), r.bad_scans, static_cast<unsigned long long>(st.scans_skipped_time),
               static_cast<unsigned long long>(st.resets));
   std::printf("people: %zu ids, present in %zu of %zu scans\n", ids.size(), person_scans, r.frames.size());
   std::printf("detector + tracker: %.3f ms per scan (wall clock)\n", r.mean_step_ms);
-  std::printf("wrote %s and %s (frame: %s)\n", csv.c_str(), png.c_str(), a.o.odom_topic.empty() ? "scan" : "odom");
+  std::printf("wrote %s and %s (frame: %s)\n", csv.c_str(), png.c_str(), !a.in.o.odom_topic.empty() ? "odom" : a.in.laser_pose.empty() ? "scan" : "base");
 }
 
 const mwf::cli::Registrar kTrack("track", [](CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* c = app.add_subcommand("track", "Run the leg detector and people tracker on a ROS bag");
-  c->add_option("bag", args->bag, "ROS 1 bag (format 2.0)")->required();
-  c->add_option("--scan-topic", args->o.scan_topic, "sensor_msgs/LaserScan topic")->required();
-  c->add_option("--odom-topic", args->o.odom_topic, "nav_msgs/Odometry topic (default: track in the scan frame)");
-  c->add_option("--model", args->model, "leg forest model (default: the shipped one for the scan resolution)");
-  c->add_option("--config", args->config, "YAML with optional tracker: and perception: sections");
+  mwf::eval_tracking::AddBagCliOptions(c, args->in);
   c->add_option("--out", args->out, "output folder (tracks.csv, tracks.png)");
   c->callback([args] { Run(*args); });
 });

@@ -23,22 +23,27 @@ void WriteTracksCsv(const BagRunResult& run, const std::string& path) {
   if (std::ferror(f.get())) throw std::runtime_error("error writing " + path);
 }
 
-void RenderTracks(const BagRunResult& run, const std::string& path, double max_range_m) {
-  std::vector<Eigen::Vector2d> grey, last;
-  render::Bounds box;
+ScanCloud CollectScanCloud(const BagRunResult& run, double max_range_m) {
+  ScanCloud cloud;
   for (std::size_t k = 0; k < run.scans.size(); ++k) {
     const bool is_last = k + 1 == run.scans.size();
     if (k % 10 != 0 && !is_last) continue;
     const LaserScan& s = run.scans[k];
     const Pose2& pose = run.frames[k].scan_in_odom;
-    box.Add(pose.Translation());
+    cloud.bounds.Add(pose.Translation());
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.IsValid(i) || s.ranges[i] > max_range_m) continue;
       const Eigen::Vector2d p = pose.Transform(s.Point(i));
-      (is_last ? last : grey).push_back(p);
-      box.Add(p);
+      (is_last ? cloud.last : cloud.grey).push_back(p);
+      cloud.bounds.Add(p);
     }
   }
+  return cloud;
+}
+
+void RenderTracks(const BagRunResult& run, const std::string& path, double max_range_m) {
+  const ScanCloud cloud = CollectScanCloud(run, max_range_m);
+  render::Bounds box = cloud.bounds;
   std::map<std::uint32_t, std::vector<Eigen::Vector2d>> trails;
   for (const ScanFrame& fr : run.frames)
     for (const PersonTrack& p : fr.people_in_odom) {
@@ -47,8 +52,8 @@ void RenderTracks(const BagRunResult& run, const std::string& path, double max_r
     }
   if (box.Empty()) box.Add(Eigen::Vector2d::Zero());
   render::Canvas canvas = render::Canvas::ForBounds(box.Padded(0.5), 80.0, 1600);
-  canvas.DrawPoints(grey, render::colors::kLightGrey, 2.0);
-  canvas.DrawPoints(last, render::colors::kBlack, 3.0);
+  canvas.DrawPoints(cloud.grey, render::colors::kLightGrey, 2.0);
+  canvas.DrawPoints(cloud.last, render::colors::kBlack, 3.0);
   for (const auto& [id, trail] : trails) {
     const render::Rgba c = render::PaletteColor(static_cast<int>(id));
     if (trail.size() > 1) canvas.DrawPolyline(trail, c, 2.0);

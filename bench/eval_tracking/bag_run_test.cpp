@@ -1,9 +1,11 @@
 #include "bench/eval_tracking/bag_run.hpp"
+#include "bench/eval_tracking/association_outputs.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "bench/tracking_bench/synthetic_scene.hpp"
@@ -207,6 +209,31 @@ TEST(BagRun, LaserMountFromTfOrOptionOrAClearError) {
   const BagRunResult g = RunOnBag(no_tf, o);
   EXPECT_NEAR(g.frames[0].scan_in_odom.x, (robot * *o.laser_in_base).x, 1e-6);
   EXPECT_NE(g.mount_source.find("--laser-pose"), std::string::npos);
+}
+
+TEST(BagRun, AssociationsCsvHasOneRowPerEventAndThePictureIsWritten) {
+  const BagRunResult r = RunOnBag(WriteBag(Spec(Truth::kPerPerson, 2)), Options());
+  const std::string dir = ::testing::TempDir() + "/mwf_eval_assoc_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  WriteAssociationsCsv(r, dir + "/associations.csv");
+  RenderAssociations(r, dir + "/associations.png");
+  std::size_t events = 0, fps = 0;
+  for (const ScoredFrame& f : r.scored) events += f.events.size();
+  std::ifstream csv(dir + "/associations.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "stamp_s,scan_index,truth_id,track_id,kind,distance_m,truth_x_m,truth_y_m,track_x_m,track_y_m");
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.find(",fp,") != std::string::npos) {
+      ++fps;
+      EXPECT_NE(line.find(",fp,,,,"), std::string::npos) << line;  // no distance or truth position
+    }
+  }
+  EXPECT_EQ(rows, events);
+  EXPECT_EQ(fps, r.mot.false_positives);
+  EXPECT_GT(std::filesystem::file_size(dir + "/associations.png"), 1000u);
 }
 
 TEST(BagRun, MissingTopicIsAClearError) {

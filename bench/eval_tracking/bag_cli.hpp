@@ -1,0 +1,44 @@
+// Command-line options shared by `mwf track` and `mwf eval-tracking` (CLI11; included by the
+// commands in bench/cli only).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "bench/eval_tracking/bag_outputs.hpp"
+#include "bench/eval_tracking/bag_run.hpp"
+
+namespace mwf::eval_tracking {
+
+struct BagCliArgs {
+  std::string bag, config, model;
+  std::vector<double> laser_pose;  // --laser-pose x y theta (as `mwf slam`)
+  BagRunOptions o;
+};
+
+// The bag argument and --scan-topic, --odom-topic, --model, --config, --laser-pose.
+inline void AddBagCliOptions(CLI::App* c, BagCliArgs& a) {
+  c->add_option("bag", a.bag, "ROS 1 bag (format 2.0)")->required();
+  c->add_option("--scan-topic", a.o.scan_topic, "sensor_msgs/LaserScan topic")->required();
+  c->add_option("--odom-topic", a.o.odom_topic,
+                "nav_msgs/Odometry topic: track in its frame (default: track in the scan frame)");
+  c->add_option("--laser-pose", a.laser_pose,
+                "laser pose on the base (the /odom child frame): X Y THETA_RAD (default: from the bag's /tf chain "
+                "from the odometry child frame to the scans' frame_id; an error when /tf has none)")
+      ->expected(3);
+  c->add_option("--model", a.model, "leg forest model (default: the shipped one for the scan resolution)");
+  c->add_option("--config", a.config, "YAML with optional tracker: and perception: sections");
+}
+
+// Applies --config, --model and --laser-pose to the run options.
+inline BagRunOptions ResolveBagCliArgs(const BagCliArgs& a) {
+  BagRunOptions o = a.o;
+  if (!a.config.empty()) LoadRunConfig(a.config, o);
+  if (!a.model.empty()) o.perception.model_path = a.model;
+  if (a.laser_pose.size() == 3) o.laser_in_base = Pose2{a.laser_pose[0], a.laser_pose[1], a.laser_pose[2]};
+  return o;
+}
+
+}  // namespace mwf::eval_tracking

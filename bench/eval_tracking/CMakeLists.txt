@@ -5,6 +5,8 @@ if(TARGET mwf_tracking_detect AND TARGET mwf_ros_msgs)
   mwf_library(mwf_eval_tracking_bag SOURCES bag_run.cpp bag_outputs.cpp association_outputs.cpp
               LIBS mwf_eval_tracking mwf_tracking_detect mwf_ros_msgs mwf_render)
   mwf_test(mwf_eval_tracking_bag_test SOURCES bag_run_test.cpp LIBS mwf_eval_tracking_bag)
+  # The leg_tracker_benchmarks recording in ../shared/data (skipped when absent).
+  mwf_test(mwf_eval_tracking_data_test LABEL data SOURCES benchmark_data_test.cpp LIBS mwf_eval_tracking_bag)
 endif()
 # `mwf track` and `mwf eval-tracking` (bench/cli/cmd_track.cpp, cmd_eval_tracking.cpp).
 if(TARGET mwf_eval_tracking_bag)

@@ -28,6 +28,7 @@ std::vector<ClassifiedCluster> LegDetector::Classify(const LaserScan& scan) cons
     cc.last_beam = c.beams.back();
     cc.num_points = c.size();
     if (ShouldClassify(config_, cc.centre.norm(), (c.points.back() - c.points.front()).norm())) {
+      cc.classified = true;
       cc.confidence = forest_.Confidence(ComputeFeatures(c, scan));
       cc.is_leg = cc.confidence >= config_.min_confidence;
     }

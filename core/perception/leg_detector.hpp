@@ -19,7 +19,8 @@ namespace mwf::perception {
 struct ClassifiedCluster {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   double confidence = 0.0;
-  bool is_leg = false;
+  bool classified = false;  // inside the classification window (ShouldClassify); else confidence 0
+  bool is_leg = false;      // classified with confidence ≥ γ
   int first_beam = 0;
   int last_beam = 0;
   int num_points = 0;

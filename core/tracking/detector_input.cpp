@@ -17,8 +17,13 @@ TrackerInput MakeTrackerInput(const LaserScan& scan, const std::vector<perceptio
       in.legs.push_back({c.centre, c.confidence});
       continue;
     }
+    std::vector<Eigen::Vector2d>* points = &in.static_points;
+    if (c.classified) {
+      in.weak.push_back({{c.centre, c.confidence}, {}});
+      points = &in.weak.back().points;
+    }
     for (int i = std::max(0, c.first_beam); i <= c.last_beam && i < n; ++i)
-      if (scan.IsValid(static_cast<std::size_t>(i))) in.static_points.push_back(dirs->Point(scan, static_cast<std::size_t>(i)));
+      if (scan.IsValid(static_cast<std::size_t>(i))) points->push_back(dirs->Point(scan, static_cast<std::size_t>(i)));
   }
   return in;
 }

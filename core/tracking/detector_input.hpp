@@ -11,8 +11,9 @@
 
 namespace mwf::tracking {
 
-// Leg clusters (is_leg) → LegDetection {centre, confidence}; every valid point of the other
-// clusters → static_points (scan frame). Stamp from the scan; scan_in_odom as given.
+// Leg clusters (is_leg) → legs {centre, confidence}; the other classified clusters → weak (centre,
+// confidence and their valid points); every valid point of the unclassified clusters →
+// static_points (scan frame). Stamp from the scan; scan_in_odom as given.
 TrackerInput MakeTrackerInput(const LaserScan& scan, const std::vector<perception::ClassifiedCluster>& clusters,
                               const Pose2& scan_in_odom = {});
 

@@ -41,23 +41,38 @@ bool Tracker::Update(const TrackerInput& in) {
   last_stamp_ = in.stamp_s;
   has_stamp_ = true;
 
-  // Detections and static points into the odometry frame.
+  // Detections into the odometry frame: the strong ones (≥ γ) first, then the weak ones that may
+  // continue a track.
   std::vector<LegDetection> dets;
-  dets.reserve(in.legs.size());
-  for (const LegDetection& d : in.legs) {
+  dets.reserve(in.legs.size() + in.weak.size());
+  auto add = [&](const LegDetection& d) {
     if (!d.position.allFinite() || !std::isfinite(d.confidence)) {
       ++stats_.detections_dropped;
-      continue;
+      return false;
     }
     dets.push_back({pose.Transform(d.position), std::clamp(d.confidence, 0.0, 1.0)});
-  }
+    return true;
+  };
+  for (const LegDetection& d : in.legs) add(d);
+  const std::size_t num_strong = dets.size();
+  std::vector<std::size_t> weak_of_det;  // input index of each weak detection in dets
+  if (config_.weak_detections_continue)
+    for (std::size_t i = 0; i < in.weak.size(); ++i)
+      if (add(in.weak[i].detection)) weak_of_det.push_back(i);
+  const std::vector<bool> continued = AssociateAndUpdate(dets, num_strong, dt);
+
+  // Static points: the unclassified clusters and the weak ones that continued no track.
+  std::vector<bool> weak_is_leg(in.weak.size(), false);
+  for (std::size_t k = 0; k < weak_of_det.size(); ++k) weak_is_leg[weak_of_det[k]] = continued[k];
   std::vector<Eigen::Vector2d> statics;
   statics.reserve(in.static_points.size());
   const Pose2::PointMap to_frame = pose.Mapping();
   for (const Eigen::Vector2d& p : in.static_points) statics.push_back(to_frame(p));
+  for (std::size_t i = 0; i < in.weak.size(); ++i)
+    if (!weak_is_leg[i])
+      for (const Eigen::Vector2d& p : in.weak[i].points) statics.push_back(to_frame(p));
   grid_.Insert(statics, in.stamp_s, dt);
 
-  AssociateAndUpdate(dets, dt);
   DeleteLegs();
   UpdatePeople(dt);
   StartPeople();
@@ -70,29 +85,52 @@ bool Tracker::Update(const TrackerInput& in) {
   return true;
 }
 
-void Tracker::AssociateAndUpdate(const std::vector<LegDetection>& dets, double dt) {
+std::vector<bool> Tracker::AssociateAndUpdate(const std::vector<LegDetection>& dets, std::size_t num_strong,
+                                               double dt) {
   const double alpha = std::pow(config_.confidence_alpha, dt / config_.kalman.reference_period_s);
   for (LegTrack& t : legs_) t.filter.Predict(dt);
-  // Gated GNN on the Euclidean distance between predicted tracks and detections.
+  // Gated GNN on the Euclidean distance between predicted tracks and detections. The gate covers
+  // the measurement error (gate_m) and how far a leg can swing off its constant-velocity prediction
+  // in one scan period (gate_speed_mps · Δt), so it is the same at 40 Hz and at 7.5 Hz.
+  const double gate = config_.gate_m + config_.gate_speed_mps * dt;
   Eigen::MatrixXd cost(static_cast<Eigen::Index>(legs_.size()), static_cast<Eigen::Index>(dets.size()));
   for (std::size_t i = 0; i < legs_.size(); ++i)
     for (std::size_t j = 0; j < dets.size(); ++j)
       cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
           (legs_[i].filter.position() - dets[j].position).norm();
-  const Assignment a = SolveGatedAssignment(cost, config_.gate_m);
+  const Assignment a = SolveGatedAssignment(cost, gate);
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     LegTrack& t = legs_[i];
     const int j = a.row_to_col[i];
     t.matched = j >= 0;
     const double dc = t.matched ? dets[static_cast<std::size_t>(j)].confidence : 0.0;
-    if (t.matched) t.filter.Update(dets[static_cast<std::size_t>(j)].position);
+    if (t.matched) {
+      t.filter.Update(dets[static_cast<std::size_t>(j)].position);
+      const double moved = (t.filter.position() - t.odometer_anchor).norm();
+      if (moved >= config_.motion_dead_band_m) {
+        t.path_m += moved;
+        t.odometer_anchor = t.filter.position();
+      }
+    }
     t.confidence = alpha * t.confidence + (1.0 - alpha) * dc;  // Eq. 6
   }
-  // Unmatched detections start tracks at [x y 0 0] with P0 (Eq. 5).
-  for (std::size_t j = 0; j < dets.size(); ++j) {
+  // Unmatched strong detections start tracks at [x y 0 0] with P0 (Eq. 5); weak ones never do.
+  for (std::size_t j = 0; j < num_strong; ++j) {
     if (a.col_to_row[j] >= 0) continue;
-    legs_.push_back({next_leg_id_++, LegKalman(dets[j].position, config_.kalman), dets[j].confidence, true, 0});
+    LegTrack t{next_leg_id_++, LegKalman(dets[j].position, config_.kalman), dets[j].confidence, true, 0};
+    t.odometer_anchor = dets[j].position;
+    legs_.push_back(std::move(t));
   }
+  std::vector<bool> continued(dets.size() - num_strong);
+  for (std::size_t j = num_strong; j < dets.size(); ++j) continued[j - num_strong] = a.col_to_row[j] >= 0;
+  return continued;
+}
+
+bool Tracker::MovedTogether(const LegTrack& a, const LegTrack& b, const Candidate& c) const {
+  if (config_.motion == InitiationMotion::kDisplacement)
+    return (a.filter.position() - c.anchor_a).norm() >= config_.delta_m &&
+           (b.filter.position() - c.anchor_b).norm() >= config_.delta_m;
+  return a.path_m - c.path_a_m >= config_.delta_m && b.path_m - c.path_b_m >= config_.delta_m;
 }
 
 void Tracker::DeleteLegs() {
@@ -224,11 +262,10 @@ void Tracker::StartPeople() {
       const auto key = std::make_pair(a->id, b->id);
       auto it = candidates_.find(key);
       if (it == candidates_.end()) {
-        candidates_.emplace(key, Candidate{a->filter.position(), b->filter.position(), last_stamp_});
+        candidates_.emplace(key, Candidate{a->filter.position(), b->filter.position(), a->path_m, b->path_m, last_stamp_});
         continue;
       }
-      const bool moved = (a->filter.position() - it->second.anchor_a).norm() >= config_.delta_m &&
-                         (b->filter.position() - it->second.anchor_b).norm() >= config_.delta_m;
+      const bool moved = MovedTogether(*a, *b, it->second);
       const bool expected = expected_ && last_stamp_ - it->second.paired_since_s >= config_.expected_min_pair_s &&
                             expected_->Contains(a->filter.position()) && expected_->Contains(b->filter.position());
       const bool confident = a->confidence > config_.c_min && b->confidence > config_.c_min;
@@ -253,6 +290,23 @@ void Tracker::StartPeople() {
     candidates_.erase(std::make_pair(ida, idb));
     ++stats_.people_started;
     if (by_region) ++stats_.people_started_in_region;
+  }
+  // A lone leg track (its partner hidden behind it or merged into its cluster) that travelled δ on
+  // its own with a confident classification, in free space, starts a person with one leg.
+  if (config_.single_leg_min_confidence <= 0.0) return;
+  for (LegTrack& t : legs_) {
+    if (t.person_id != 0 || t.path_m < config_.delta_m || !(t.confidence >= config_.single_leg_min_confidence) ||
+        !grid_.IsFree(t.filter.position(), last_stamp_))
+      continue;
+    Person p;
+    p.id = next_person_id_++;
+    p.legs[0] = t.id;
+    t.person_id = p.id;
+    RefreshPerson(p);
+    p.last_leg_stamp_s = last_stamp_;
+    people_.push_back(p);
+    ++stats_.people_started;
+    ++stats_.people_started_single;
   }
 }
 

@@ -19,13 +19,21 @@
 
 namespace mwf::tracking {
 
+// A classified cluster below γ: it may continue a leg track (TrackerConfig::weak_detections_continue),
+// and its points count as static where it does not.
+struct WeakDetection {
+  LegDetection detection;               // centre and forest confidence (< γ)
+  std::vector<Eigen::Vector2d> points;  // its valid scan points
+};
+
 // One scan's worth of tracker input. Positions are in the scan (sensor) frame.
 struct TrackerInput {
   double stamp_s = 0.0;
   Pose2 scan_in_odom;                          // pose of the sensor frame in the odometry frame
                                                // (identity when there is no odometry)
   std::vector<LegDetection> legs;              // clusters classified as legs (confidence ≥ γ)
-  std::vector<Eigen::Vector2d> static_points;  // points of clusters classified non-leg (< γ)
+  std::vector<WeakDetection> weak;             // classified clusters below γ
+  std::vector<Eigen::Vector2d> static_points;  // points of the clusters that were not classified
 };
 
 struct LegTrack {
@@ -34,6 +42,8 @@ struct LegTrack {
   double confidence = 0.0;
   bool matched = false;          // had a detection at the last accepted scan
   std::uint32_t person_id = 0;   // 0 = not part of a person
+  double path_m = 0.0;           // distance travelled (dead-band odometer, TrackerConfig::motion)
+  Eigen::Vector2d odometer_anchor = Eigen::Vector2d::Zero();  // where the odometer last counted
 };
 
 struct TrackerStats {
@@ -44,6 +54,7 @@ struct TrackerStats {
   std::uint64_t detections_dropped = 0;     // non-finite detection positions or confidences
   std::uint64_t people_started = 0;
   std::uint64_t people_started_in_region = 0;  // of those, started without δ in the expected region
+  std::uint64_t people_started_single = 0;     // of those, started from one leg track
 };
 
 class Tracker {
@@ -82,11 +93,15 @@ class Tracker {
   };
   struct Candidate {
     Eigen::Vector2d anchor_a, anchor_b;  // positions of the two legs when they became a pair
+    double path_a_m = 0.0, path_b_m = 0.0;  // their odometers then
     double paired_since_s = 0.0;
   };
 
   void Reset();
-  void AssociateAndUpdate(const std::vector<LegDetection>& dets_odom, double dt_s);
+  // Associates strong (≥ γ) and weak detections with the predicted tracks; unmatched strong ones
+  // start tracks. Returns, per weak detection, whether it continued a track.
+  std::vector<bool> AssociateAndUpdate(const std::vector<LegDetection>& dets_odom, std::size_t num_strong, double dt_s);
+  bool MovedTogether(const LegTrack& a, const LegTrack& b, const Candidate& c) const;
   void DeleteLegs();
   void UpdatePeople(double dt_s);
   void StartPeople();

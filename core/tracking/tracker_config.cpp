@@ -1,6 +1,8 @@
 // YAML loading and validation of TrackerConfig.
 #include "core/tracking/tracker_config.hpp"
 
+#include <string>
+
 namespace mwf::tracking {
 namespace {
 
@@ -18,12 +20,25 @@ TrackerConfig LoadTrackerConfig(config::MapReader& r) {
   Positive(r, "p0", c.kalman.p0);
   Positive(r, "reference_period_s", c.kalman.reference_period_s);
   Positive(r, "delta_m", c.delta_m);
+  std::string motion = c.motion == InitiationMotion::kPathLength ? "path_length" : "displacement";
+  r.Optional("motion", motion);
+  r.Expect(motion == "path_length" || motion == "displacement", "motion", "path_length or displacement");
+  c.motion = motion == "path_length" ? InitiationMotion::kPathLength : InitiationMotion::kDisplacement;
+  r.Optional("motion_dead_band_m", c.motion_dead_band_m);
+  r.Expect(c.motion_dead_band_m >= 0.0 && c.motion_dead_band_m < c.delta_m, "motion_dead_band_m",
+           "a number in [0, delta_m)");
+  r.Optional("weak_detections_continue", c.weak_detections_continue);
+  r.Optional("single_leg_min_confidence", c.single_leg_min_confidence);
+  r.Expect(c.single_leg_min_confidence >= 0.0 && c.single_leg_min_confidence <= 1.0, "single_leg_min_confidence",
+           "a number in [0, 1] (0 = off)");
   Positive(r, "epsilon", c.epsilon);
   r.Optional("c_min", c.c_min);
   r.Expect(c.c_min >= 0.0 && c.c_min < 1.0, "c_min", "a number in [0, 1)");
   r.Optional("confidence_alpha", c.confidence_alpha);
   r.Expect(c.confidence_alpha > 0.0 && c.confidence_alpha < 1.0, "confidence_alpha", "a number in (0, 1)");
   Positive(r, "gate_m", c.gate_m);
+  r.Optional("gate_speed_mps", c.gate_speed_mps);
+  r.Expect(c.gate_speed_mps >= 0.0, "gate_speed_mps", "a number >= 0");
   Positive(r, "max_pair_distance_m", c.max_pair_distance_m);
   r.Optional("person_coast_s", c.person_coast_s);
   r.Expect(c.person_coast_s >= 0.0, "person_coast_s", "a number >= 0");

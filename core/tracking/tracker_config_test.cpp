@@ -40,6 +40,23 @@ TEST(TrackerConfig, RejectsBadValuesAndUnknownKeys) {
   EXPECT_THROW(Load("c_min: 1.5\n"), config::ConfigError);
   EXPECT_THROW(Load("gate: 0.3\n"), config::ConfigError);
   EXPECT_THROW(Load("grid: {size: 3}\n"), config::ConfigError);
+  EXPECT_THROW(Load("motion: walk\n"), config::ConfigError);
+  EXPECT_THROW(Load("motion_dead_band_m: 0.6\n"), config::ConfigError);  // not below δ
+  EXPECT_THROW(Load("single_leg_min_confidence: 2\n"), config::ConfigError);
+  EXPECT_THROW(Load("gate_speed_mps: -1\n"), config::ConfigError);
+  EXPECT_THROW(Load("weak_detections_continue: maybe\n"), config::ConfigError);
+}
+
+TEST(TrackerConfig, ReadsTheInitiationRules) {
+  const TrackerConfig c = Load("motion: displacement\nmotion_dead_band_m: 0.02\nweak_detections_continue: false\n"
+                               "single_leg_min_confidence: 0\ngate_m: 0.4\ngate_speed_mps: 0\n");
+  EXPECT_EQ(c.motion, InitiationMotion::kDisplacement);
+  EXPECT_EQ(c.motion_dead_band_m, 0.02);
+  EXPECT_FALSE(c.weak_detections_continue);
+  EXPECT_EQ(c.single_leg_min_confidence, 0.0);
+  EXPECT_EQ(c.gate_m, 0.4);
+  EXPECT_EQ(c.gate_speed_mps, 0.0);
+  EXPECT_EQ(Load("{}").motion, InitiationMotion::kPathLength);
 }
 
 }  // namespace

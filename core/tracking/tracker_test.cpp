@@ -152,8 +152,13 @@ TEST(Tracker, PersonNeedsFreeSpace) {
 }
 
 TEST(Tracker, PersonNeedsPlausibleLegDistance) {
-  EXPECT_EQ(RunWalker(TrackerConfig{}, 2.0, 0.8, 4.0), 0u);  // legs ~1 m apart
-  EXPECT_EQ(RunWalker(TrackerConfig{}, 2.0, 0.8, 2.0), 1u);  // ~0.5 m apart
+  TrackerConfig pairs_only;
+  pairs_only.single_leg_min_confidence = 0.0;
+  EXPECT_EQ(RunWalker(pairs_only, 2.0, 0.8, 4.0), 0u);  // legs ~1 m apart are no pair
+  EXPECT_EQ(RunWalker(pairs_only, 2.0, 0.8, 2.0), 1u);  // ~0.5 m apart
+  // At the defaults each of two far-apart walking legs is a one-legged person of its own.
+  EXPECT_EQ(RunWalker(TrackerConfig{}, 2.0, 0.8, 4.0), 2u);
+  EXPECT_EQ(RunWalker(TrackerConfig{}, 2.0, 0.8, 2.0), 1u);
 }
 
 TEST(Tracker, PersonSurvivesOcclusionOfOneLegWithSameId) {

@@ -123,7 +123,9 @@ TEST(RunConfig, ShippedSlamConfigsLoad) {
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(MWF_SOURCE_DIR) + "/worlds/params")) {
     const std::string name = e.path().filename().string();
-    RunOptions o = Options({}, name.substr(0, name.find('_')));
+    const std::string slam = name.substr(0, name.find('_'));
+    if (slam != "rbpf" && slam != "graph") continue;  // another module's file (tracker_paper.yaml)
+    RunOptions o = Options({}, slam);
     o.slam_config = e.path().string();
     EXPECT_NO_THROW(ResolveRun(o)) << name;
     ++files;

@@ -291,12 +291,21 @@ void Tracker::StartPeople() {
     ++stats_.people_started;
     if (by_region) ++stats_.people_started_in_region;
   }
-  // A lone leg track (its partner hidden behind it or merged into its cluster) that travelled δ on
-  // its own with a confident classification, in free space, starts a person with one leg.
+  // A lone leg track (its partner hidden behind it or merged into its cluster) that travelled
+  // single_leg_path_m on its own with a confident classification, in free space, starts a person
+  // with one leg. A leg
+  // with another free leg track within pairing distance is left to the pair rule above.
   if (config_.single_leg_min_confidence <= 0.0) return;
+  auto has_partner = [&](const LegTrack& t) {
+    for (const LegTrack& o : legs_)
+      if (o.id != t.id && o.person_id == 0 &&
+          (o.filter.position() - t.filter.position()).norm() <= config_.max_pair_distance_m)
+        return true;
+    return false;
+  };
   for (LegTrack& t : legs_) {
-    if (t.person_id != 0 || t.path_m < config_.delta_m || !(t.confidence >= config_.single_leg_min_confidence) ||
-        !grid_.IsFree(t.filter.position(), last_stamp_))
+    if (t.person_id != 0 || t.path_m < config_.single_leg_path_m || !(t.confidence >= config_.single_leg_min_confidence) ||
+        !grid_.IsFree(t.filter.position(), last_stamp_) || has_partner(t))
       continue;
     Person p;
     p.id = next_person_id_++;

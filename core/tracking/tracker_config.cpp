@@ -31,6 +31,7 @@ TrackerConfig LoadTrackerConfig(config::MapReader& r) {
   r.Optional("single_leg_min_confidence", c.single_leg_min_confidence);
   r.Expect(c.single_leg_min_confidence >= 0.0 && c.single_leg_min_confidence <= 1.0, "single_leg_min_confidence",
            "a number in [0, 1] (0 = off)");
+  Positive(r, "single_leg_path_m", c.single_leg_path_m);
   Positive(r, "epsilon", c.epsilon);
   r.Optional("c_min", c.c_min);
   r.Expect(c.c_min >= 0.0 && c.c_min < 1.0, "c_min", "a number in [0, 1)");

@@ -142,9 +142,10 @@ TEST(ClosedLoop, TwoPeopleSettingOffTogetherTheCloserIsFollowed) {
   });
 }
 
-// The same start chosen by δ alone (no start region): the farther colleague is confirmed first, and
-// the selector's settling (select_settle_s) moves the choice to the closer leader within a fraction
-// of a second.
+// The same start chosen by δ alone (no start region), with the paper's tracker rules
+// (worlds/params/tracker_paper.yaml): the farther colleague is confirmed first, and the selector's
+// settling (select_settle_s) moves the choice to the closer leader within a fraction of a second.
+// (At mwf's tracker defaults the closer leader is confirmed first, and settling has nothing to do.)
 TEST(ClosedLoop, TwoPeopleSettingOffTogetherSettlingCorrectsTheFirstChoice) {
   ForSeeds("corridor_2_people_abreast.yaml", {1, 2, 3},
            [](const ResolvedRun& run, const RunResult& r, const std::string& what) {
@@ -153,7 +154,15 @@ TEST(ClosedLoop, TwoPeopleSettingOffTogetherSettlingCorrectsTheFirstChoice) {
     EXPECT_EQ(f.wrong_person_switches, 1) << what;  // the first choice, corrected
     EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
     EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
-  }, [](ResolvedRun& run) { run.follow.target.start_standing = false; });
+  }, [](ResolvedRun& run) {
+    run.follow.target.start_standing = false;
+    tracking::TrackerConfig& t = run.pipeline.tracker;
+    t.motion = tracking::InitiationMotion::kDisplacement;
+    t.weak_detections_continue = false;
+    t.single_leg_min_confidence = 0.0;
+    t.gate_m = 0.4;
+    t.gate_speed_mps = 0.0;
+  });
 }
 
 // Scanners other than the UTM-30LX (any resolution and rate): a 5 Hz scan, a 1°/beam one (which

@@ -25,7 +25,7 @@ const std::string kZip = MWF_SHARED_DIR "/data/leg_tracker_benchmarks/general_tr
 struct Pinned {
   std::size_t misses, false_positives, id_switches, ground_truth, frames;
 };
-constexpr Pinned kAtDefaults{118, 3, 0, 133, 873};  // MOTA 9.0 %
+constexpr Pinned kAtDefaults{114, 4, 0, 133, 873};  // MOTA 11.3 %
 
 // Extracts the bag once per process into a folder of its own; "" when python3 cannot.
 std::string ExtractedBag() {

@@ -158,7 +158,8 @@ std::optional<PersonTrack> TargetSelector::Update(double now_s, const Pose2& rob
     if (first_s < last_seen_s_ - c_.track_split_grace_s || now_s - first_s < c_.min_candidate_age_s) continue;
     const Eigen::Vector2d h = Heading(p.position - first_seen_.at(p.id).position, p.velocity);
     if (h.squaredNorm() == 0.0 && now_s - first_s < c_.unknown_heading_age_s) continue;
-    if (heading_.squaredNorm() > 0.0 && h.dot(heading_) < 0.0) continue;  // walks against the target
+    if (heading_.squaredNorm() > 0.0 && (h.dot(heading_) < 0.0 || p.velocity.dot(heading_) < -c_.against_speed_mps))
+      continue;  // walks against the target
     if (!region.Contains(p.position)) continue;
     const double d = (p.position - region.to).norm();  // the most advanced along the path wins
     if (d < best_d) {

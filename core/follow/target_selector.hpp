@@ -60,6 +60,10 @@ struct TargetSelectorConfig {
   double heading_check_speed_mps = 0.2;  // a velocity faster than this gives a heading when the path
                                          // is too short; a candidate with a known heading must not
                                          // move against the lost target's (cos < 0)
+  double against_speed_mps = 0.1;        // a candidate whose velocity points against the lost target's
+                                         // heading by more than this is never taken, even while its
+                                         // own heading is unknown (a slow, one-legged track of a
+                                         // bystander walking towards the robot)
   double heading_window_s = 3.0;         // the target's heading at a loss points from its most recent
   double heading_min_travel_m = 0.5;     // position in this window at least this far from the last one
                                          // (a track stuck on one footfall, or coasting, for its last

@@ -130,6 +130,19 @@ TEST(TargetSelector, NewTrackIsTakenOnlyOnceItsHeadingIsKnown) {
   EXPECT_EQ(s.Update(1.3, Pose2{}, {P(2, 2.0, 0.0, -0.8, 0.0), P(3, 3.1, 0.0, 0.9, 0.0)})->id, 3u);
 }
 
+TEST(TargetSelector, SlowTrackDriftingAgainstTheTargetIsNeverTaken) {
+  // A bystander's one-legged track drifts towards the robot at 0.17 m/s: too slow and too short a
+  // path for a heading, yet against the lost target's; past unknown_heading_age_s it stays rejected,
+  // while a standing person there would be taken.
+  TargetSelector s;
+  s.Update(0.0, Pose2{}, {P(1, 2.0, 0.0, 1.0, 0.0)});  // walking +x
+  s.Update(0.1, Pose2{}, {});
+  EXPECT_FALSE(s.Update(0.2, Pose2{}, {P(2, 2.6, 0.0, -0.17, 0.0)}));
+  EXPECT_FALSE(s.Update(1.4, Pose2{}, {P(2, 2.4, 0.0, -0.17, 0.0)}));
+  EXPECT_FALSE(s.Update(1.6, Pose2{}, {P(2, 2.37, 0.0, -0.17, 0.0), P(3, 2.6, 0.1, 0.0, 0.0)}));
+  EXPECT_EQ(s.Update(2.7, Pose2{}, {P(2, 2.2, 0.0, -0.17, 0.0), P(3, 2.6, 0.1, 0.0, 0.0)})->id, 3u);
+}
+
 TEST(TargetSelector, HeadingAtTheLossComesFromTheRecentPathWhenTheLastVelocityIsStale) {
   // The target walked +y for a second, then its track stuck (velocity ~0) before it was lost.
   TargetSelector s;

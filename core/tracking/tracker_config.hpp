@@ -32,10 +32,9 @@ struct TrackerConfig {
   // A free leg track with no other free leg track within max_pair_distance_m, whose own path
   // reached single_leg_path_m and whose confidence is at least single_leg_min_confidence, starts a
   // person alone (confidence 0 = never): a person seen as one cluster (legs merged, or one behind
-  // the other, as from straight ahead or behind) is then tracked too. One leg is weaker evidence
-  // than a pair, so it must travel farther than δ.
+  // the other, as from straight ahead or behind) is then tracked too.
   double single_leg_min_confidence = 0.3;
-  double single_leg_path_m = 0.625;
+  double single_leg_path_m = 0.5;
   double epsilon = 0.9;                 // ε: a leg track is deleted when P[0,0] exceeds this (m²)
   double c_min = 0.1;                   // c_min: minimum track confidence to start or keep a track
   double confidence_alpha = 0.95;       // c_k = α·c_{k-1} + (1-α)·d_c per reference period (Eq. 6);

@@ -108,6 +108,10 @@ YAML::Node SimConfigToYaml(const SimConfig& c) {
   l["noise_far_bound_m"] = c.laser.noise_far_bound_m;
   l["noise_near_limit_m"] = c.laser.noise_near_limit_m;
   l["quantum_m"] = c.laser.quantum_m;
+  l["grazing_dropout_start_deg"] = c.laser.grazing_dropout_start_deg;
+  l["grazing_dropout_max"] = c.laser.grazing_dropout_max;
+  l["mixed_pixel_probability"] = c.laser.mixed_pixel_probability;
+  l["mixed_pixel_min_jump_m"] = c.laser.mixed_pixel_min_jump_m;
   l["mount"]["x"] = c.laser.mount.x;
   l["mount"]["y"] = c.laser.mount.y;
   l["mount"]["theta"] = c.laser.mount.theta;

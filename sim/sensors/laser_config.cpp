@@ -47,6 +47,16 @@ LaserConfig LoadLaserConfig(config::MapReader& r, LaserConfig c) {
   r.Expect(c.noise_near_limit_m >= 0.0, "noise_near_limit_m", "a range >= 0");
   r.Optional("quantum_m", c.quantum_m);
   r.Expect(c.quantum_m >= 0.0 && c.quantum_m < 1.0, "quantum_m", "a quantum in [0, 1) m");
+  r.Optional("grazing_dropout_start_deg", c.grazing_dropout_start_deg);
+  r.Expect(c.grazing_dropout_start_deg >= 0.0 && c.grazing_dropout_start_deg < 90.0, "grazing_dropout_start_deg",
+           "an incidence angle in [0, 90) degrees");
+  r.Optional("grazing_dropout_max", c.grazing_dropout_max);
+  r.Expect(c.grazing_dropout_max >= 0.0 && c.grazing_dropout_max <= 1.0, "grazing_dropout_max", "a probability in [0, 1]");
+  r.Optional("mixed_pixel_probability", c.mixed_pixel_probability);
+  r.Expect(c.mixed_pixel_probability >= 0.0 && c.mixed_pixel_probability <= 1.0, "mixed_pixel_probability",
+           "a probability in [0, 1]");
+  r.Optional("mixed_pixel_min_jump_m", c.mixed_pixel_min_jump_m);
+  r.Expect(c.mixed_pixel_min_jump_m > 0.0, "mixed_pixel_min_jump_m", "a range step > 0 m");
   if (r.Has("mount")) {
     auto m = r.Child("mount");
     m.Optional("x", c.mount.x);

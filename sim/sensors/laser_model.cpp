@@ -43,10 +43,58 @@ float LaserModel::Measure(double true_m) {
   return static_cast<float>(r);
 }
 
+void LaserModel::ApplyEdgeEffects(std::vector<BeamLabel>* labels) {
+  const bool grazing = config_.grazing_dropout_max > 0.0 && config_.grazing_dropout_start_deg < 90.0;
+  const bool mixed = config_.mixed_pixel_probability > 0.0;
+  if (!grazing && !mixed) return;
+  const std::size_t n = true_ranges_.size();
+  true_labels_ = *labels;
+  const std::vector<double>& r = true_ranges_;
+  const double inc = std::abs(config_.angle_increment_rad());
+  const double start = config_.grazing_dropout_start_deg * M_PI / 180.0;
+  const double jump = config_.mixed_pixel_min_jump_m;
+  const auto hit = [&](std::size_t k) { return true_labels_[k].kind != HitKind::kNothing; };
+  // Neighbour k of beam i lies on the same surface: same label, and a range step below the jump
+  // plus 10 % of the range (a wall seen at 88° from 10 m steps 1.2 m per 0.25° beam).
+  const auto same = [&](std::size_t i, std::size_t k) {
+    return hit(k) && true_labels_[k] == true_labels_[i] && std::abs(r[k] - r[i]) < jump + 0.1 * r[i];
+  };
+  std::vector<double> out = r;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!hit(i)) continue;
+    const bool has_prev = i > 0 && same(i, i - 1), has_next = i + 1 < n && same(i, i + 1);
+    if (grazing && (has_prev || has_next)) {
+      const double span = (has_next ? r[i + 1] : r[i]) - (has_prev ? r[i - 1] : r[i]);
+      const double dr_dphi = span / (inc * ((has_prev ? 1.0 : 0.0) + (has_next ? 1.0 : 0.0)));
+      const double theta = std::atan2(std::abs(dr_dphi), r[i]);
+      if (theta > start) {
+        const double p = config_.grazing_dropout_max * (theta - start) / (0.5 * M_PI - start);
+        if (rng_.Uniform() < p) {
+          (*labels)[i] = BeamLabel{};
+          continue;
+        }
+      }
+    }
+    if (!mixed) continue;
+    // The nearer side of an edge to a farther surface.
+    for (const std::size_t k : {i - 1, i + 1}) {
+      if (k >= n || !hit(k) || r[k] - r[i] <= jump) continue;  // (i - 1 wraps for i = 0)
+      if (rng_.Uniform() < config_.mixed_pixel_probability) {
+        const double u = rng_.Uniform();
+        out[i] = r[i] + u * (r[k] - r[i]);
+        if (u >= 0.5) (*labels)[i] = true_labels_[k];
+      }
+      break;
+    }
+  }
+  true_ranges_ = std::move(out);
+}
+
 void LaserModel::Scan(const PhysicsWorld& world, const Pose2& laser_in_world, double stamp_s, LaserScan* scan,
                       std::vector<BeamLabel>* labels) {
   *scan = EmptyScan(stamp_s);
   world.CastScan(fan_, laser_in_world, config_.range_max_m, &true_ranges_, labels);
+  ApplyEdgeEffects(labels);
   const std::size_t n = true_ranges_.size();
   scan->ranges.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -6,6 +6,22 @@
 // its label is HitKind::kNothing (the label describes the point the scan reports).
 // All beams of a scan are cast at the scan's stamp (time_increment_s = 0: no motion skew), by
 // PhysicsWorld::CastScan (exact beam sweep; the same hits as Box2D ray casts).
+//
+// Edge effects (LaserConfig; each drawn from the laser's stream, so deterministic per seed), applied
+// to the true ranges before the range noise:
+// - Grazing incidence: a beam meeting its surface at incidence θ (from the surface normal, estimated
+//   from the true ranges of the neighbouring beams on the same surface (same label, step below
+//   mixed_pixel_min_jump_m + 10 % of the range): tan θ = |dr/dφ| / r) returns
+//   nothing with probability grazing_dropout_max · (θ − start) / (90° − start) for θ > start.
+//   Hokuyo scanners lose returns at high incidence and on dark surfaces (Kneip et al. 2009,
+//   "Characterization of the compact Hokuyo URG-04LX 2D laser range scanner", ICRA); the real leg
+//   scans of leg_tracker (../shared/data) show no-returns beside most legs.
+// - Mixed pixels: where the true ranges of neighbouring beams jump by more than
+//   mixed_pixel_min_jump_m, the beam on the near side of the edge, whose footprint also covers the
+//   far surface, reports with mixed_pixel_probability a range uniformly between the two (a veiling
+//   point; Tang et al. 2007 for phase-shift scanners, and the "mixed pixels" that dominate the
+//   error of the Hokuyo UST-20LX, Cooper et al. 2018, Photonics 5(2):12). Such a point keeps the
+//   label of the nearer surface when it lies in the nearer half of the gap, else the farther one's.
 #pragma once
 
 #include <vector>
@@ -36,7 +52,10 @@ class LaserModel {
   LaserConfig config_;
   Rng rng_;
   BeamFan fan_;
+  // Applies the edge effects to true_ranges_ and `labels` (kNothing = no return).
+  void ApplyEdgeEffects(std::vector<BeamLabel>* labels);
   std::vector<double> true_ranges_;  // scratch
+  std::vector<BeamLabel> true_labels_;  // scratch
 };
 
 // Every `factor`-th beam of `scan` (and of `labels` when given), starting at beam 0: 1081 beams at

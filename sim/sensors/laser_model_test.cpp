@@ -192,3 +192,50 @@ TEST(LaserConfigLoad, ReadsAndValidates) {
 
 }  // namespace
 }  // namespace mwf::sim
+
+namespace mwf::sim {
+namespace {
+
+// Edge effects: in a long corridor seen along its axis, far wall beams meet the walls at grazing
+// incidence and drop out; in front of a wall, a post's edge beams report points between the post
+// and the wall. Both only when turned on, and deterministic per seed.
+TEST(LaserModel, EdgeEffectsDropGrazingBeamsAndMixEdges) {
+  world::Geometry g;
+  g.walls.push_back({{{-1, -1}, {29, -1}, {29, 1}, {-1, 1}}, true, "corridor"});
+  g.posts.push_back({"post", {3.0, 0.0}, 0.1});
+  PhysicsWorld world(g);
+  const auto run = [&](double dropout, double mixed, std::uint64_t seed) {
+    LaserConfig c = Exact();
+    c.grazing_dropout_max = dropout;
+    c.mixed_pixel_probability = mixed;
+    LaserModel laser(c, Rng(seed, "laser"));
+    LaserScan scan;
+    std::vector<BeamLabel> labels;
+    laser.Scan(world, {0, 0, 0}, 0.0, &scan, &labels);
+    return std::make_pair(scan, labels);
+  };
+  const auto [off, off_labels] = run(0.0, 0.0, 1);
+  const auto [on, on_labels] = run(1.0, 1.0, 1);
+  int grazing_lost = 0, mixed = 0;
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(off.ranges[i]));  // closed corridor: every beam hits
+    const Eigen::Vector2d p = off.Point(i);
+    if (!std::isfinite(on.ranges[i])) {
+      EXPECT_EQ(on_labels[i].kind, HitKind::kNothing);
+      // Incidence on the side walls: tan θ = x / 1 m; dropouts only beyond 70°.
+      if (std::abs(p.y()) > 0.99) {
+        EXPECT_GT(std::abs(p.x()), std::tan(70.0 * M_PI / 180.0) - 0.1);
+      }
+      grazing_lost += std::abs(p.x()) > 10.0;
+    } else if (std::abs(on.ranges[i] - off.ranges[i]) > 1e-6) {
+      ++mixed;  // a veiling point between the post's edge and the wall behind it
+      EXPECT_GT(on.ranges[i], off.ranges[i]);
+    }
+  }
+  EXPECT_GT(grazing_lost, 20);
+  EXPECT_GE(mixed, 2);  // both edges of the post
+  EXPECT_EQ(run(1.0, 1.0, 1).first.ranges, on.ranges);
+}
+
+}  // namespace
+}  // namespace mwf::sim

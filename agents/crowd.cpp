@@ -14,6 +14,16 @@ Crowd::Crowd(const std::vector<PersonSpec>& specs, const Rng& rng) : specs_(spec
     g.hip_width_m = s.hip_width_m;
     g.cadence_factor = std::clamp(1.0 + r.Normal(0.0, s.cadence_jitter), 0.85, 1.15);
     g.first_swing_leg = static_cast<int>(r.Next() >> 63);
+    // Clothing (crowd.hpp): drawn after the gait so the gait draws are unchanged by it.
+    const double clothing = r.Uniform(), width = r.Uniform();
+    double skirt_radius_m = 0.0;
+    if (clothing < s.skirt_probability) {
+      skirt_radius_m = 0.10 + 0.04 * width;
+    } else if (s.trouser_extra_max_m > 0.0) {
+      const double lo = std::max(0.03, s.leg_radius_m - 0.01);
+      const double hi = std::min(s.leg_radius_m + s.trouser_extra_max_m, 0.5 * s.hip_width_m - 0.005);
+      g.leg_radius_m = std::max(lo, lo + (hi - lo) * width);
+    }
     FollowerLimits lim;
     lim.default_speed_mps = s.speed_mps;
     lim.accel_mps2 = s.accel_mps2;
@@ -26,6 +36,7 @@ Crowd::Crowd(const std::vector<PersonSpec>& specs, const Rng& rng) : specs_(spec
     st.name = s.name;
     st.id = static_cast<int>(i) + 1;
     st.role = s.role;
+    st.skirt_radius_m = skirt_radius_m;
     states_.push_back(st);
     Fill(i, s.start.Translation(), a.gait.Legs(), 0.0);
   }

@@ -34,8 +34,21 @@ struct PersonSpec {
   double speed_mps = 1.0;                    // default walking speed
   double accel_mps2 = 0.5;
   double turn_radius_m = 0.5;
-  double leg_radius_m = 0.06;
+  double leg_radius_m = 0.06;               // bare leg at laser (shin) height
   double hip_width_m = 0.2;
+  // Per person (Crowd draws it from the person's stream): trousers widen the leg to a radius
+  // uniform in [leg_radius_m − 0.01, leg_radius_m + trouser_extra_max_m] (0.05–0.09 m by default:
+  // cross-sections 0.10–0.18 m wide), or, with skirt_probability, a skirt or long coat hides both
+  // legs in one hem of half-width uniform in [0.10, 0.14] m around the leg centres
+  // (PersonState::skirt_radius_m; standing, one cluster 0.40–0.48 m wide). Widths as in the real
+  // labelled leg clusters of leg_tracker (../shared/data; median width 0.12–0.18 m by range, Leigh
+  // et al. 2015) and the calf breadths of adult anthropometry (0.10–0.13 m, Gordon et al. 1989,
+  // ANSUR) plus cloth. Set both to 0 for identical bare legs. Skirts are off by default: the people
+  // tracker (core/tracking) pairs two legs into a person and does not track a lone wide cluster
+  // (a skirted leader in corridor_2_people is never followed); `mwf train-legs` turns them on for
+  // its training scans (sim_data.hpp).
+  double trouser_extra_max_m = 0.03;
+  double skirt_probability = 0.0;
   double cadence_jitter = 0.03;              // std dev of the per-person cadence factor
   Trigger trigger;
   // Leader: wait while the robot is farther than wait_distance_m, resume once it is closer than

@@ -24,6 +24,10 @@ struct PersonState {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
   double heading_rad = 0.0;
   std::array<LegState, 2> legs;                        // [0] left, [1] right
+  // > 0: the person wears a skirt or long coat whose hem, at laser height, is the stadium (capsule)
+  // of this half-width around the two leg centres: the laser sees one wider cluster, not two legs.
+  // The hem is seen by the laser only (the legs alone touch the robot).
+  double skirt_radius_m = 0.0;
   bool walking = false;                                // false while standing or waiting
   bool finished = false;                               // route done
   bool gone = false;                                   // left the world (PersonSpec::leaves_at_end)

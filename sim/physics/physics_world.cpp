@@ -144,7 +144,7 @@ void PhysicsWorld::MoveLegsTo(const std::vector<agents::PersonState>& people, do
         fd.shape = &circle;
         fd.userData.pointer = LegTag(person.id, leg);
         body->CreateFixture(&fd);
-        legs_.push_back({person.id, leg, body});
+        legs_.push_back({person.id, leg, body, person.skirt_radius_m});
         continue;
       }
       if (person.gone) {  // left the world: no more laser returns or contacts
@@ -176,13 +176,33 @@ void PhysicsWorld::CastScan(const BeamFan& fan, const Pose2& sensor, double max_
   SweepSegments(fan, sensor, max_range_m, static_segments_, ranges->data(), tags_.data());
   SweepCircles(fan, sensor, max_range_m, static_circles_, ranges->data(), tags_.data());
   leg_circles_.clear();
+  leg_segments_.clear();
   for (const auto& leg : legs_) {
     if (!leg.body->IsEnabled()) continue;
     const b2Vec2 p = leg.body->GetPosition();
-    const double r = leg.body->GetFixtureList()->GetShape()->m_radius;
-    leg_circles_.push_back({{p.x, p.y}, r, LegTag(leg.person_id, leg.leg)});
+    const Eigen::Vector2d c(p.x, p.y);
+    const std::uintptr_t tag = LegTag(leg.person_id, leg.leg);
+    if (leg.skirt_radius_m <= 0.0) {
+      leg_circles_.push_back({c, leg.body->GetFixtureList()->GetShape()->m_radius, tag});
+      continue;
+    }
+    // Skirt hem: a circle around this leg, and once per person (at the right leg) the outer tangents
+    // joining it to the circle around the left leg.
+    leg_circles_.push_back({c, leg.skirt_radius_m, tag});
+    if (leg.leg != 1) continue;
+    for (const auto& other : legs_) {
+      if (other.person_id != leg.person_id || other.leg != 0) continue;
+      const b2Vec2 q = other.body->GetPosition();
+      const Eigen::Vector2d d = Eigen::Vector2d(q.x, q.y) - c;
+      if (d.norm() < 1e-9) break;
+      const Eigen::Vector2d side = leg.skirt_radius_m * Eigen::Vector2d(-d.y(), d.x()).normalized();
+      leg_segments_.push_back({c + side, c + d + side, tag});
+      leg_segments_.push_back({c - side, c + d - side, tag});
+      break;
+    }
   }
   SweepCircles(fan, sensor, max_range_m, leg_circles_, ranges->data(), tags_.data());
+  SweepSegments(fan, sensor, max_range_m, leg_segments_, ranges->data(), tags_.data());
   labels->resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     (*labels)[k] = LabelOfTag(tags_[k]);

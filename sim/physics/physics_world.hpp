@@ -58,7 +58,10 @@ class PhysicsWorld {
 
   // Casts every beam of `fan` from the sensor pose (world frame) against the static structure and
   // the legs as they are now: true ranges (m) of hits closer than max_range_m, +Inf and
-  // HitKind::kNothing where a beam hits nothing. Same hits as CastRay per beam (beam_sweep.hpp).
+  // HitKind::kNothing where a beam hits nothing. Same hits as CastRay per beam (beam_sweep.hpp),
+  // except that the laser also sees skirt hems (PersonState::skirt_radius_m: circles of that radius
+  // at both leg centres and their two outer tangents, labelled as the person's legs), which have
+  // no Box2D body.
   void CastScan(const BeamFan& fan, const Pose2& sensor, double max_range_m, std::vector<double>* ranges,
                 std::vector<BeamLabel>* labels) const;
 
@@ -76,6 +79,7 @@ class PhysicsWorld {
     int person_id;
     int leg;
     b2Body* body;
+    double skirt_radius_m;  // agents::PersonState::skirt_radius_m (laser only)
   };
 
   void AddEdge(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
@@ -91,6 +95,7 @@ class PhysicsWorld {
   std::vector<SweepSegment> static_segments_;
   std::vector<SweepCircle> static_circles_;
   mutable std::vector<SweepCircle> leg_circles_;  // scratch for CastScan
+  mutable std::vector<SweepSegment> leg_segments_;  // scratch for CastScan (skirt hems)
   mutable std::vector<std::uintptr_t> tags_;      // scratch for CastScan
 };
 

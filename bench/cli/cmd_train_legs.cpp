@@ -34,6 +34,9 @@ const mwf::cli::Registrar kTrainLegs("train-legs", [](CLI::App& app) {
   auto* c = app.add_subcommand("train-legs", "Train the leg detector's random forest (real bags and/or simulation)");
   c->add_option("--real", args->o.real_dir, "folder of leg_tracker's training bags (positive_*_extracted.bag, negative_2.bag)");
   c->add_option("--sim", args->o.sim_scans, "number of simulated scans to generate from the shipped scenarios");
+  c->add_option("--sim-lasers", args->o.sim_lasers,
+                 "simulated scanners as RES@RATE (deg/beam @ Hz; default 0.25@40 0.3515625@10 0.5@25 1@10)")
+      ->delimiter(',');
   c->add_option("--train-on", args->o.train_on, "train on these sources only: real, sim (default: all given)");
   c->add_option("--heldout", args->o.heldout_positive, "positive bag K (positive_K_extracted.bag) kept out of training");
   c->add_option("--seed", args->seed, "random seed (training is reproducible from it)");

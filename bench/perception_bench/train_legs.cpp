@@ -22,6 +22,29 @@ bool Wants(const TrainLegsOptions& o, const std::string& source) {
   return o.train_on.empty() || std::find(o.train_on.begin(), o.train_on.end(), source) != o.train_on.end();
 }
 
+#ifdef MWF_PERCEPTION_HAVE_SIM
+std::vector<SimLaser> ParseSimLasers(const std::vector<std::string>& specs) {
+  if (specs.empty()) return DefaultSimLasers();
+  std::vector<SimLaser> out;
+  for (const auto& spec : specs) {
+    SimLaser l;
+    char at = 0;
+    std::istringstream in(spec);
+    if (!(in >> l.resolution_deg >> at >> l.rate_hz) || at != '@' || !in.eof() || !(l.resolution_deg > 0.0) ||
+        !(l.rate_hz > 0.0))
+      throw std::invalid_argument("train-legs: --sim-lasers takes RES@RATE (deg/beam @ Hz), got '" + spec + "'");
+    out.push_back(l);
+  }
+  return out;
+}
+#endif
+
+std::string Trimmed(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
 void Count(const std::vector<LabelledSample>& s, long& pos, long& neg) {
   for (const auto& x : s) (x.is_leg ? pos : neg) += 1;
 }
@@ -39,6 +62,7 @@ TrainLegsReport RunTrainLegs(const TrainLegsOptions& o) {
     std::string name;
     std::vector<LabelledSample> train, test;
     std::vector<LabelledScan> test_scans;
+    bool evaluate_only = false;  // a subset of another source's held-out set
   };
   std::vector<Source> sources;
   if (!o.real_dir.empty()) {
@@ -48,8 +72,12 @@ TrainLegsReport RunTrainLegs(const TrainLegsOptions& o) {
   }
   if (o.sim_scans > 0) {
 #ifdef MWF_PERCEPTION_HAVE_SIM
-    SimSplit split = BuildSimSplit(o.sim_scans, o.seed, o.config);
+    SimSplit split = BuildSimSplit(o.sim_scans, o.seed, o.config, ParseSimLasers(o.sim_lasers));
     sources.push_back({"sim", std::move(split.train), std::move(split.test), {}});
+    if (split.test_by_resolution.size() > 1) {
+      for (auto& [deg, test] : split.test_by_resolution)
+        sources.push_back({"sim@" + Trimmed(deg), {}, std::move(test), {}, true});
+    }
 #else
     throw std::invalid_argument("train-legs: --sim needs the simulator (sim/), which this build lacks");
 #endif
@@ -62,7 +90,7 @@ TrainLegsReport RunTrainLegs(const TrainLegsOptions& o) {
   TrainLegsReport report;
   Rng rng(o.seed, "train_legs_undersample");
   for (auto& s : sources) {
-    if (!Wants(o, s.name)) continue;
+    if (s.evaluate_only || !Wants(o, s.name)) continue;
     report.trained_on += (report.trained_on.empty() ? "" : "+") + s.name;
     for (const auto& smp : s.train) {
       if (!smp.is_leg && rng.Uniform() >= o.negative_keep_fraction) continue;
@@ -80,7 +108,7 @@ TrainLegsReport RunTrainLegs(const TrainLegsOptions& o) {
   for (const auto& s : sources) {
     HeldOutResult r;
     r.source = s.name;
-    if (Wants(o, s.name)) Count(s.train, r.train_pos, r.train_neg);  // before undersampling
+    if (!s.evaluate_only && Wants(o, s.name)) Count(s.train, r.train_pos, r.train_neg);  // before undersampling
     Count(s.test, r.test_pos, r.test_neg);
     r.counts = Evaluate(forest, s.test, o.config.min_confidence);
     if (!s.test_scans.empty()) {

@@ -15,6 +15,9 @@ namespace mwf::perception {
 struct TrainLegsOptions {
   std::string real_dir;           // leg_tracker_training folder; "" = no real data
   int sim_scans = 0;              // simulated scans to generate; 0 = no simulated data
+  // Simulated scanners as "RES@RATE" (deg/beam @ Hz, e.g. "0.5@25"), the scans split evenly over
+  // them; empty = DefaultSimLasers() (sim_data.hpp: 0.25°, 0.35°, 0.5° and 1°/beam).
+  std::vector<std::string> sim_lasers;
   std::vector<std::string> train_on;  // subset of {"real", "sim"}; empty = every source given
   int heldout_positive = 7;       // positive_K_extracted.bag kept out of training
   std::uint64_t seed = 1;
@@ -28,7 +31,7 @@ struct TrainLegsOptions {
 
 // Held-out figures of the trained model on one data source.
 struct HeldOutResult {
-  std::string source;  // "real" or "sim"
+  std::string source;  // "real", "sim", or "sim@R" (the sim held-out clusters at R deg/beam only)
   long train_pos = 0, train_neg = 0, test_pos = 0, test_neg = 0;
   DetectionCounts counts;           // cluster-level, at γ
   long labels = 0, labels_found = 0; // real only: labelled legs of the held-out bag with a detection ≤ 0.1 m

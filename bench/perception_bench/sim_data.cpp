@@ -61,7 +61,10 @@ std::vector<std::vector<SimLabelledScan>> SimulateScenarios(int num_scans, std::
   for (std::size_t k = 0; k < num_runs; ++k) {
     const std::size_t file = k / variants;
     scenario::Scenario sc = scenario::LoadScenario(files[file]);
-    for (auto& person : sc.people) person.skirt_probability = kTrainingSkirtProbability;
+    for (auto& person : sc.people) {
+      person.skirt_probability = kTrainingSkirtProbability;
+      person.trouser_extra_max_m = kTrainingTrouserExtraMax_m;
+    }
     sim::SimConfig cfg = sim::SimConfigFor(sc);
     cfg.laser = TrainingLaser(cfg.laser);
     int run_stride = stride;

@@ -41,11 +41,13 @@ sim::LaserConfig TrainingLaser(sim::LaserConfig scenario_laser);
 // Share of the simulated people wearing a skirt or long coat (agents::PersonSpec::skirt_probability,
 // one wide cluster instead of two legs) in the training scans; the scenarios themselves have none.
 inline constexpr double kTrainingSkirtProbability = 0.15;
+// Trousers in the training scans: leg radius up to this above the bare leg (agents::PersonSpec).
+inline constexpr double kTrainingTrouserExtraMax_m = 0.03;
 
 // About `num_scans` scans from the shipped scenarios (worlds/scenarios/*people*.yaml), split evenly
 // over scenarios × `lasers` (empty = each scenario's own laser), about ten scans per simulated second
 // (every `stride`-th scan at 40 Hz, proportionally fewer at lower rates), seeds derived from `seed`.
-// Every person wears a skirt with kTrainingSkirtProbability. Scenarios are rerun with the next seed
+// Every person wears trousers or, with kTrainingSkirtProbability, a skirt. Scenarios are rerun with the next seed
 // when they end before their share is collected. One run per
 // scenario and laser, in that order (scenario-major).
 std::vector<std::vector<SimLabelledScan>> SimulateScenarios(int num_scans, std::uint64_t seed, int stride = 4,

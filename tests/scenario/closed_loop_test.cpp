@@ -144,10 +144,9 @@ TEST(ClosedLoop, TwoPeopleSettingOffTogetherTheCloserIsFollowed) {
 
 // The same start chosen by δ alone (no start region): the farther colleague is confirmed first, and
 // the selector's settling (select_settle_s) moves the choice to the closer leader within a fraction
-// of a second. Seeds 1 and 3: with seed 2 the people's own trouser widths (agents/crowd.hpp) get the
-// closer leader's legs paired first, so there is no wrong first choice to correct (0 switches).
+// of a second.
 TEST(ClosedLoop, TwoPeopleSettingOffTogetherSettlingCorrectsTheFirstChoice) {
-  ForSeeds("corridor_2_people_abreast.yaml", {1, 3},
+  ForSeeds("corridor_2_people_abreast.yaml", {1, 2, 3},
            [](const ResolvedRun& run, const RunResult& r, const std::string& what) {
     const FollowMetrics& f = r.metrics->follow();
     EXPECT_TRUE(HasEvent(f, "instead of")) << what;

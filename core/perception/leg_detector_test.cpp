@@ -129,14 +129,13 @@ TEST(LegDetectorTest, MissingModelFileIsAClearError) {
   }
 }
 
-TEST(PerceptionConfigTest, DefaultModelFollowsTheScannerResolution) {
+TEST(PerceptionConfigTest, DefaultModelIsTheCombinedOneAtEveryResolution) {
+  // models/README.md: trained on simulated scans at 0.25–1°/beam and real 0.35° scans, the combined
+  // model measures best or level at each resolution, so it is the default for all of them.
   const double deg = M_PI / 180.0;
   EXPECT_EQ(DefaultModelPath(), ModelDirectory() + "/legs_combined.yml.gz");
-  EXPECT_EQ(DefaultModelPath(0.25 * deg), ModelDirectory() + "/legs_combined.yml.gz");
-  EXPECT_EQ(DefaultModelPath(-0.25 * deg), ModelDirectory() + "/legs_combined.yml.gz");  // reversed scans
-  EXPECT_EQ(DefaultModelPath(0.352 * deg), ModelDirectory() + "/legs_real.yml.gz");
-  EXPECT_EQ(DefaultModelPath(0.5 * deg), ModelDirectory() + "/legs_sim.yml.gz");
-  EXPECT_EQ(DefaultModelPath(1.0 * deg), ModelDirectory() + "/legs_sim.yml.gz");
+  for (const double r : {0.25, -0.25, 0.352, 0.5, 1.0})  // -0.25: reversed scans
+    EXPECT_EQ(DefaultModelPath(r * deg), ModelDirectory() + "/legs_combined.yml.gz") << r << " deg/beam";
 }
 
 TEST(PerceptionConfigTest, LoadsAndValidates) {

@@ -34,12 +34,12 @@ PerceptionConfig LoadPerceptionConfig(config::MapReader& reader);
 
 // Folder holding the shipped models (core/perception/models in the source tree).
 std::string ModelDirectory();
-// The shipped model best suited to a scanner of this angular resolution (rad/beam): ≤ 0.3°/beam
-// (UTM-30LX at 0.25°, simulated or real) → models/legs_combined.yml.gz (simulation + real data);
-// ≤ 0.45° (leg_tracker's 0.33–0.35° scanners) → models/legs_real.yml.gz (real data only); coarser
-// → models/legs_sim.yml.gz, the one that still finds legs of 2–4 beams: in simulated corridor runs
-// at 0.5–1.5°/beam its filter recall is 0.97–0.98, while the other two find no one from 1°/beam
-// on (models/README.md).
+// The shipped model best suited to a scanner of this angular resolution (rad/beam): for every
+// resolution models/legs_combined.yml.gz (real 0.35° scans + simulated scans at 0.25, 0.35, 0.5 and
+// 1°/beam). On held-out clusters it has the highest simulated precision/recall at each of those
+// resolutions (0.95–0.99 / 0.95–0.99) and real recall level with legs_real (0.77 against 0.79), which
+// finds only 0.22 of simulated legs at 1°/beam (models/README.md). The choice stays in this one
+// function.
 std::string DefaultModelPath(double angle_increment_rad = 0.25 * 3.14159265358979323846 / 180.0);
 
 }  // namespace mwf::perception

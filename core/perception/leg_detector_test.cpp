@@ -129,13 +129,15 @@ TEST(LegDetectorTest, MissingModelFileIsAClearError) {
   }
 }
 
-TEST(PerceptionConfigTest, DefaultModelIsTheCombinedOneAtEveryResolution) {
-  // models/README.md: trained on simulated scans at 0.25–1°/beam and real 0.35° scans, the combined
-  // model measures best or level at each resolution, so it is the default for all of them.
+TEST(PerceptionConfigTest, DefaultModelFollowsTheScannerResolution) {
+  // models/README.md: legs_real where real labelled scans exist (0.3–0.45°/beam), legs_combined
+  // at every other resolution.
   const double deg = M_PI / 180.0;
   EXPECT_EQ(DefaultModelPath(), ModelDirectory() + "/legs_combined.yml.gz");
-  for (const double r : {0.25, -0.25, 0.352, 0.5, 1.0})  // -0.25: reversed scans
+  for (const double r : {0.25, -0.25, 0.5, 1.0})  // -0.25: reversed scans
     EXPECT_EQ(DefaultModelPath(r * deg), ModelDirectory() + "/legs_combined.yml.gz") << r << " deg/beam";
+  for (const double r : {0.33, 0.352, -0.352, 0.44})
+    EXPECT_EQ(DefaultModelPath(r * deg), ModelDirectory() + "/legs_real.yml.gz") << r << " deg/beam";
 }
 
 TEST(PerceptionConfigTest, LoadsAndValidates) {

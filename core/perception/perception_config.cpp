@@ -36,9 +36,10 @@ bool ShouldClassify(const PerceptionConfig& config, double centre_range_m, doubl
 std::string ModelDirectory() { return MWF_PERCEPTION_MODEL_DIR; }
 
 std::string DefaultModelPath(double angle_increment_rad) {
-  // One band: the combined model is trained on simulated scans at 0.25, 0.35, 0.5 and 1°/beam and
-  // on real 0.35° scans, and measures best or level at every resolution (models/README.md).
-  static_cast<void>(angle_increment_rad);
+  // models/README.md "Default model per resolution": legs_real where real labelled scans exist
+  // (0.3–0.45°/beam, leg_tracker's scanners), legs_combined everywhere else.
+  const double deg = std::abs(angle_increment_rad) * 180.0 / 3.14159265358979323846;
+  if (deg > 0.3 && deg <= 0.45) return ModelDirectory() + "/legs_real.yml.gz";
   return ModelDirectory() + "/legs_combined.yml.gz";
 }
 

@@ -39,10 +39,11 @@ struct TrackerConfig {
   double c_min = 0.1;                   // c_min: minimum track confidence to start or keep a track
   double confidence_alpha = 0.95;       // c_k = α·c_{k-1} + (1-α)·d_c per reference period (Eq. 6);
                                         // over Δt the weight is α^(Δt / reference_period_s)
-  // Association gate on the detection–prediction distance: gate_m + gate_speed_mps · Δt (m). At the
-  // paper's 40 Hz this is 0.4 m; at 7.5 Hz 0.62 m, as far as a swinging leg gets off its prediction.
+  // Association gate on the detection–prediction distance: gate_m + gate_speed_mps · Δt (m), the
+  // measurement error plus how far a swinging leg gets off its constant-velocity prediction in one
+  // scan period: 0.39 m at the paper's 40 Hz, 0.50 m at 10 Hz, 0.55 m at 7.5 Hz (core/tracking/README.md).
   double gate_m = 0.35;
-  double gate_speed_mps = 2.0;
+  double gate_speed_mps = 1.5;
   double max_pair_distance_m = 0.8;     // two leg tracks farther apart are never one person
   double person_coast_s = 0.8;          // a person with no leg track left is kept (predicted) this long
   double max_time_gap_s = 1.0;          // a larger gap between scans resets all tracks

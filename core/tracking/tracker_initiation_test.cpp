@@ -118,7 +118,7 @@ TEST(TrackerInitiation, OneConfidentWalkingLegStartsAOneLeggedPerson) {
 }
 
 TEST(TrackerInitiation, GateGrowsWithTheScanPeriod) {
-  // At 7.5 Hz a leg 0.55 m off its prediction is still the same leg (0.35 + 2 · 0.133 = 0.62 m);
+  // At 7.5 Hz a leg 0.5 m off its prediction is still the same leg (0.35 + 1.5 · 0.133 = 0.55 m);
   // with the paper's fixed 0.4 m it becomes a new track.
   TrackerConfig scaled;
   scaled.kalman.reference_period_s = 0.025;
@@ -128,7 +128,7 @@ TEST(TrackerInitiation, GateGrowsWithTheScanPeriod) {
   for (const auto& [cfg, expect_same] : {std::pair{scaled, true}, std::pair{fixed, false}}) {
     Tracker tr(cfg);
     tr.Update(Scan(0.0, {{{1.0, 0.0}, 0.8}}));
-    tr.Update(Scan(1.0 / 7.5, {{{1.55, 0.0}, 0.8}}));
+    tr.Update(Scan(1.0 / 7.5, {{{1.5, 0.0}, 0.8}}));
     ASSERT_FALSE(tr.Legs().empty());
     EXPECT_EQ(tr.Legs().size() == 1u && tr.Legs()[0].id == 1u, expect_same);
   }

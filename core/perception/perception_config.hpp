@@ -36,11 +36,9 @@ PerceptionConfig LoadPerceptionConfig(config::MapReader& reader);
 std::string ModelDirectory();
 // The shipped model best suited to a scanner of this angular resolution (rad/beam):
 // models/legs_real.yml.gz at 0.3–0.45°/beam, where real labelled scans exist (leg_tracker's 0.35°
-// scanners): on leg_tracker's real moving-robot benchmark it scores MOTA 11.3 % against 6.8 % for
-// legs_combined, and its precision on the real held-out clusters is higher (0.34 against 0.26) at
-// level recall. Everywhere else models/legs_combined.yml.gz (real 0.35° scans + simulated scans at
-// 0.25, 0.35, 0.5 and 1°/beam), the best or level model at each simulated resolution, which also
-// finds legs at 1°/beam where legs_real finds 0.22 of them (models/README.md).
+// scanners; on leg_tracker's real moving-robot benchmark it scores MOTA 11.3 % against 4.5 % for
+// legs_combined); models/legs_combined.yml.gz (simulated UTM-30LX + real scans) at every other
+// resolution, which at the tracker's defaults also finds people at 0.5 and 1°/beam (models/README.md).
 std::string DefaultModelPath(double angle_increment_rad = 0.25 * 3.14159265358979323846 / 180.0);
 
 }  // namespace mwf::perception

@@ -18,12 +18,15 @@ struct BagCliArgs {
   BagRunOptions o;
 };
 
-// The bag argument and --scan-topic, --odom-topic, --model, --config, --laser-pose.
+// The bag argument and --scan-topic, --odom-topic, --no-laser-odometry, --model, --config, --laser-pose.
 inline void AddBagCliOptions(CLI::App* c, BagCliArgs& a) {
   c->add_option("bag", a.bag, "ROS 1 bag (format 2.0)")->required();
   c->add_option("--scan-topic", a.o.scan_topic, "sensor_msgs/LaserScan topic")->required();
   c->add_option("--odom-topic", a.o.odom_topic,
-                "nav_msgs/Odometry topic: track in its frame (default: track in the scan frame)");
+                "nav_msgs/Odometry topic: track in its frame (default: in the frame of laser odometry, "
+                "the scans matched to each other)");
+  c->add_flag("!--no-laser-odometry", a.o.laser_odometry,
+              "without --odom-topic, track in the scan frame itself instead of estimating its motion");
   c->add_option("--laser-pose", a.laser_pose,
                 "laser pose on the base (the /odom child frame): X Y THETA_RAD (default: from the bag's /tf chain "
                 "from the odometry child frame to the scans' frame_id; an error when /tf has none)")

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <stdexcept>
 
 #include "bench/eval_tracking/truth_frames.hpp"
 #include "core/perception/leg_detector.hpp"
+#include "core/slam/graph/local_trajectory_builder.hpp"
+#include "core/slam/graph/range_data.hpp"
 #include "core/tracking/detector_input.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
 #include "hw/ros_msgs/conversions.hpp"
@@ -207,7 +210,21 @@ BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
     res.laser_in_base = *opt.laser_in_base;
     res.mount_source = "--laser-pose (given; no odometry: tracking in the base frame)";
   } else {
-    res.mount_source = "none (no odometry: tracking in the scan frame)";
+    res.mount_source = opt.laser_odometry ? "none (no odometry: laser odometry of the scan frame)"
+                                          : "none (no odometry: tracking in the scan frame)";
+  }
+  // Without odometry, the scans' own motion (scan-to-submap matching) stands in for it.
+  std::vector<Pose2> laser_odom;
+  if (opt.odom_topic.empty() && opt.laser_odometry) {
+    slam::graph::GraphSlamConfig gc;
+    gc.laser_in_base = res.laser_in_base;
+    slam::graph::LocalTrajectoryBuilder local(gc);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    laser_odom.reserve(res.scans.size());
+    for (const LaserScan& s : res.scans)
+      laser_odom.push_back(
+          local.AddRangeData(s.stamp_s, slam::graph::ScanToRangeData(s, gc.laser_in_base, gc.preprocess), {nan, nan, nan})
+              .local_pose);
   }
 
   // Detector with the configured or default forest.
@@ -217,10 +234,11 @@ BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
   const perception::LegDetector detector(pcfg);
   tracking::Tracker tracker(opt.tracker);
   const auto t0 = std::chrono::steady_clock::now();
-  for (const LaserScan& s : res.scans) {
+  for (std::size_t k = 0; k < res.scans.size(); ++k) {
+    const LaserScan& s = res.scans[k];
     ScanFrame f;
     f.stamp_s = s.stamp_s;
-    f.scan_in_odom = PoseAt(odom, s.stamp_s) * res.laser_in_base;
+    f.scan_in_odom = (laser_odom.empty() ? PoseAt(odom, s.stamp_s) : laser_odom[k]) * res.laser_in_base;
     f.accepted = tracking::TrackScan(detector, tracker, s, f.scan_in_odom);
     f.people_in_odom = tracker.People();
     res.frames.push_back(std::move(f));

@@ -30,7 +30,11 @@ namespace mwf::eval_tracking {
 
 struct BagRunOptions {
   std::string scan_topic;        // sensor_msgs/LaserScan
-  std::string odom_topic;        // nav_msgs/Odometry; empty = track in the scan frame
+  std::string odom_topic;        // nav_msgs/Odometry; empty = laser odometry, or the scan frame
+  // Without an odometry topic: the scans' own motion by scan-to-submap matching (the graph back
+  // end's local SLAM, core/slam/graph/local_trajectory_builder.hpp), so that the world stands still
+  // in the tracking frame as it does with wheel odometry; false = track in the scan frame.
+  bool laser_odometry = true;
   std::string truth_topic;       // people with ids (leg_tracker/Person, leg_tracker/PersonArray, or a
                                  // header-less array of Person); empty = no scoring
   // The scan frame on the odometry child frame; unset = from the bag's /tf (see RunOnBag).
@@ -45,7 +49,7 @@ struct BagRunOptions {
 // The tracker state after one scan.
 struct ScanFrame {
   double stamp_s = 0.0;
-  Pose2 scan_in_odom;                       // laser_in_base without odometry
+  Pose2 scan_in_odom;                       // from odometry, laser odometry, or laser_in_base
   bool accepted = false;                    // the tracker used this scan
   std::vector<PersonTrack> people_in_odom;  // tracking frame (odom, or the base/scan frame without odometry)
 };

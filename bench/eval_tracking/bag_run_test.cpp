@@ -211,6 +211,25 @@ TEST(BagRun, LaserMountFromTfOrOptionOrAClearError) {
   EXPECT_NE(g.mount_source.find("--laser-pose"), std::string::npos);
 }
 
+// Without odometry the tracker runs in the frame of laser odometry (the scans matched to each
+// other): for a scanner that stands still that frame stays on the scan frame, people walking
+// through the scene or not; with --no-laser-odometry it is the scan frame itself.
+TEST(BagRun, LaserOdometryOfAStandingScannerStaysPut) {
+  const std::string bag = WriteBag(Spec(Truth::kArray));
+  BagRunOptions o = Options();
+  const BagRunResult lo = RunOnBag(bag, o);
+  EXPECT_NE(lo.mount_source.find("laser odometry"), std::string::npos) << lo.mount_source;
+  for (const ScanFrame& f : lo.frames) {
+    ASSERT_LT(f.scan_in_odom.Translation().norm(), 0.05) << f.stamp_s;
+    ASSERT_LT(std::abs(f.scan_in_odom.theta), 0.02) << f.stamp_s;
+  }
+  o.laser_odometry = false;
+  const BagRunResult raw = RunOnBag(bag, o);
+  for (const ScanFrame& f : raw.frames) ASSERT_EQ(f.scan_in_odom.Translation().norm(), 0.0);
+  EXPECT_GT(lo.mot.Mota(), 0.6) << lo.mot.ToJson();
+  EXPECT_NEAR(lo.mot.Mota(), raw.mot.Mota(), 0.05) << lo.mot.ToJson() << " " << raw.mot.ToJson();
+}
+
 TEST(BagRun, AssociationsCsvHasOneRowPerEventAndThePictureIsWritten) {
   const BagRunResult r = RunOnBag(WriteBag(Spec(Truth::kPerPerson, 2)), Options());
   const std::string dir = ::testing::TempDir() + "/mwf_eval_assoc_" + std::to_string(::getpid());

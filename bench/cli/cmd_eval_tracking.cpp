@@ -39,8 +39,9 @@ void Run(const Args& a) {
   std::printf("laser mount: %s\n", r.mount_source.c_str());
   std::printf("sector: %.4f .. %.4f rad (%.2f .. %.2f deg), truth and tracks, laser frame\n", o.min_angle_rad,
               o.max_angle_rad, o.min_angle_rad * 180.0 / M_PI, o.max_angle_rad * 180.0 / M_PI);
-  std::printf("scans: %zu (%zu bad), all scored; truth: %zu messages on %zu scans (%zu before the first scan)\n",
-              r.scans.size(), r.bad_scans, r.truth_messages, r.truth.size(), r.truth_unmatched);
+  std::printf("scans: %zu (%zu bad), all scored; truth: %zu messages on %zu scans (%zu before the first scan, "
+              "%zu of bad scans, not scored)\n",
+              r.scans.size(), r.bad_scans, r.truth_messages, r.truth.size(), r.truth_unmatched, r.truth_after_bad_scan);
   std::printf("MOTA %.3f  MOTP %.3f m  misses %zu  false positives %zu  ID switches %zu  (of %zu true, %zu matched)\n",
               m.Mota(), m.Motp(), m.misses, m.false_positives, m.id_switches, m.ground_truth, m.matches);
   if (!a.json.empty()) WriteJson(a.json, m);

@@ -175,9 +175,11 @@ BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
   std::vector<TruthMessage> pending;
   std::vector<std::string> topics = {opt.scan_topic};
   if (!opt.truth_topic.empty()) topics.push_back(opt.truth_topic);
+  bool last_scan_bad = false;  // the last scan record could not be used
   bag.ForEach(
       [&](const rosbag::BagMessage& m) {
         if (m.topic() == opt.scan_topic) {
+          last_scan_bad = true;
           try {
             LaserScan s = ros_msgs::DecodeLaserScan(m.data);
             if (CheckScanConsistency(s).has_value()) {
@@ -185,9 +187,14 @@ BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
               return;
             }
             res.scans.push_back(std::move(s));
+            last_scan_bad = false;
           } catch (const ros_msgs::DecodeError&) {
             ++res.bad_scans;
           }
+          return;
+        }
+        if (last_scan_bad) {  // its scan was dropped: no frame to score it in (README "Not covered")
+          ++res.truth_after_bad_scan;
           return;
         }
         TruthMessage t;

@@ -74,6 +74,7 @@ struct BagRunResult {
   std::size_t bad_scans = 0;      // undecodable, or header inconsistent with the range count
   std::size_t truth_messages = 0;   // messages read on the truth topic
   std::size_t truth_unmatched = 0;  // truth messages with no scan to belong to
+  std::size_t truth_after_bad_scan = 0;  // truth messages of a dropped (bad) scan, not scored
   std::string model_path;         // the forest used
   Pose2 laser_in_base;            // the mount used
   std::string mount_source;       // where it came from, for the user ("/tf: base_link -> left_laser ...")

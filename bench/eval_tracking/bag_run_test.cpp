@@ -66,6 +66,7 @@ struct BagSpec {
   int truth_every = 1;                   // annotate every n-th scan
   std::optional<Pose2> odom_pose;        // write /odom (child base_link) with the robot still here
   std::optional<Pose2> mount;            // write /tf base_link -> laser
+  int bad_scan = -1;                     // this scan's header disagrees with its ranges
 };
 BagSpec Spec(Truth truth, int every = 1, std::optional<Pose2> odom = std::nullopt,
              std::optional<Pose2> mount = std::nullopt) {
@@ -83,6 +84,7 @@ std::string WriteBag(const BagSpec& spec) {
   for (int k = 0; k < 320; ++k) {
     LaserScan s = CastScan(SceneAt(k), 10.0 + 0.025 * k);
     s.frame_id = "laser";
+    if (k == spec.bad_scan) s.range_max = s.range_min;
     if (spec.odom_pose) {
       Odometry o;
       o.stamp_s = s.stamp_s - 0.001;
@@ -209,6 +211,18 @@ TEST(BagRun, LaserMountFromTfOrOptionOrAClearError) {
   const BagRunResult g = RunOnBag(no_tf, o);
   EXPECT_NEAR(g.frames[0].scan_in_odom.x, (robot * *o.laser_in_base).x, 1e-6);
   EXPECT_NE(g.mount_source.find("--laser-pose"), std::string::npos);
+}
+
+// The truth of a scan that is dropped (bad header) has no frame to be scored in: it is counted, not
+// merged into the previous scan's frame (which would hold the same ids twice).
+TEST(BagRun, TruthOfADroppedScanIsCountedNotMerged) {
+  BagSpec spec = Spec(Truth::kPerPerson);
+  spec.bad_scan = 100;
+  const BagRunResult r = RunOnBag(WriteBag(spec), Options());
+  EXPECT_EQ(r.bad_scans, 1u);
+  EXPECT_EQ(r.truth_after_bad_scan, 2u);  // both people of scan 100
+  EXPECT_EQ(r.scans.size(), 319u);
+  EXPECT_EQ(r.mot.ground_truth, 2u * 319u) << r.mot.ToJson();
 }
 
 // Without odometry the tracker runs in the frame of laser odometry (the scans matched to each

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include "core/tracking/munkres.hpp"
@@ -92,12 +93,22 @@ std::vector<bool> Tracker::AssociateAndUpdate(const std::vector<LegDetection>& d
   // Gated GNN on the Euclidean distance between predicted tracks and detections. The gate covers
   // the measurement error (gate_m) and how far a leg can swing off its constant-velocity prediction
   // in one scan period (gate_speed_mps · Δt), so it is the same at 40 Hz and at 7.5 Hz.
-  const double gate = config_.gate_m + config_.gate_speed_mps * dt;
+  // Δt is capped at the slowest scan period served (5 Hz): after dropped scans the gate must not
+  // outgrow the distance between two people's legs. A weak detection may continue a track that has
+  // moved, belongs to a person, or had a strong detection within weak_only_static_s: a track on a
+  // static object, started by one strong vote, must not live on weak votes for ever (and hide its
+  // object from the free-space grid).
+  constexpr double kGateMaxPeriodS = 0.2;
+  const double gate = config_.gate_m + config_.gate_speed_mps * std::min(dt, kGateMaxPeriodS);
+  const double no_pair = std::numeric_limits<double>::quiet_NaN();
   Eigen::MatrixXd cost(static_cast<Eigen::Index>(legs_.size()), static_cast<Eigen::Index>(dets.size()));
-  for (std::size_t i = 0; i < legs_.size(); ++i)
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    const bool takes_weak = legs_[i].person_id != 0 || legs_[i].path_m > 0.0 ||
+                            last_stamp_ - legs_[i].last_strong_s <= config_.weak_only_static_s;
     for (std::size_t j = 0; j < dets.size(); ++j)
       cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-          (legs_[i].filter.position() - dets[j].position).norm();
+          j < num_strong || takes_weak ? (legs_[i].filter.position() - dets[j].position).norm() : no_pair;
+  }
   const Assignment a = SolveGatedAssignment(cost, gate);
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     LegTrack& t = legs_[i];
@@ -105,6 +116,7 @@ std::vector<bool> Tracker::AssociateAndUpdate(const std::vector<LegDetection>& d
     t.matched = j >= 0;
     const double dc = t.matched ? dets[static_cast<std::size_t>(j)].confidence : 0.0;
     if (t.matched) {
+      if (static_cast<std::size_t>(j) < num_strong) t.last_strong_s = last_stamp_;
       t.filter.Update(dets[static_cast<std::size_t>(j)].position);
       const double moved = (t.filter.position() - t.odometer_anchor).norm();
       if (moved >= config_.motion_dead_band_m) {
@@ -119,6 +131,7 @@ std::vector<bool> Tracker::AssociateAndUpdate(const std::vector<LegDetection>& d
     if (a.col_to_row[j] >= 0) continue;
     LegTrack t{next_leg_id_++, LegKalman(dets[j].position, config_.kalman), dets[j].confidence, true, 0};
     t.odometer_anchor = dets[j].position;
+    t.last_strong_s = last_stamp_;
     legs_.push_back(std::move(t));
   }
   std::vector<bool> continued(dets.size() - num_strong);
@@ -201,6 +214,7 @@ void Tracker::UpdatePeople(double dt) {
     if (a && b && (a->filter.position() - b->filter.position()).norm() > config_.max_pair_distance_m) {
       const int slot = a->confidence < b->confidence ? 0 : 1;
       (slot == 0 ? a : b)->person_id = 0;
+      (slot == 0 ? a : b)->free_since_path_m = (slot == 0 ? a : b)->path_m;
       p.legs[slot] = 0;
       (slot == 0 ? a : b) = nullptr;
     }
@@ -292,7 +306,7 @@ void Tracker::StartPeople() {
     if (by_region) ++stats_.people_started_in_region;
   }
   // A lone leg track (its partner hidden behind it or merged into its cluster) that travelled
-  // single_leg_path_m on its own with a confident classification, in free space, starts a person
+  // single_leg_path_m on its own (since it started, or since it left a person) with a confident classification, in free space, starts a person
   // with one leg. A leg
   // with another free leg track within pairing distance is left to the pair rule above.
   if (config_.single_leg_min_confidence <= 0.0) return;
@@ -304,7 +318,8 @@ void Tracker::StartPeople() {
     return false;
   };
   for (LegTrack& t : legs_) {
-    if (t.person_id != 0 || t.path_m < config_.single_leg_path_m || !(t.confidence >= config_.single_leg_min_confidence) ||
+    if (t.person_id != 0 || t.path_m - t.free_since_path_m < config_.single_leg_path_m ||
+        !(t.confidence >= config_.single_leg_min_confidence) ||
         !grid_.IsFree(t.filter.position(), last_stamp_) || has_partner(t))
       continue;
     Person p;

@@ -43,6 +43,8 @@ struct LegTrack {
   bool matched = false;          // had a detection at the last accepted scan
   std::uint32_t person_id = 0;   // 0 = not part of a person
   double path_m = 0.0;           // distance travelled (dead-band odometer, TrackerConfig::motion)
+  double free_since_path_m = 0.0;  // path_m when it last left a person (one-legged starts count from here)
+  double last_strong_s = 0.0;      // stamp of its last detection at or above γ
   Eigen::Vector2d odometer_anchor = Eigen::Vector2d::Zero();  // where the odometer last counted
 };
 

@@ -25,9 +25,13 @@ TrackerConfig LoadTrackerConfig(config::MapReader& r) {
   r.Expect(motion == "path_length" || motion == "displacement", "motion", "path_length or displacement");
   c.motion = motion == "path_length" ? InitiationMotion::kPathLength : InitiationMotion::kDisplacement;
   r.Optional("motion_dead_band_m", c.motion_dead_band_m);
-  r.Expect(c.motion_dead_band_m >= 0.0 && c.motion_dead_band_m < c.delta_m, "motion_dead_band_m",
-           "a number in [0, delta_m)");
+  r.Expect(c.motion_dead_band_m >= 0.0, "motion_dead_band_m", "a number >= 0");
+  // The odometer never counts a step below the dead band, so with path_length it must be below δ.
+  r.Expect(c.motion != InitiationMotion::kPathLength || c.motion_dead_band_m < c.delta_m, "motion_dead_band_m",
+           "a number below delta_m (" + std::to_string(c.delta_m) + ") with motion: path_length");
   r.Optional("weak_detections_continue", c.weak_detections_continue);
+  r.Optional("weak_only_static_s", c.weak_only_static_s);
+  r.Expect(c.weak_only_static_s >= 0.0, "weak_only_static_s", "a time >= 0 (s)");
   r.Optional("single_leg_min_confidence", c.single_leg_min_confidence);
   r.Expect(c.single_leg_min_confidence >= 0.0 && c.single_leg_min_confidence <= 1.0, "single_leg_min_confidence",
            "a number in [0, 1] (0 = off)");

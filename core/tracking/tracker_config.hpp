@@ -25,10 +25,13 @@ struct TrackerConfig {
   InitiationMotion motion = InitiationMotion::kPathLength;  // how that distance is measured
   double motion_dead_band_m = 0.1;      // kPathLength: motion smaller than this is never counted
   // A classified cluster below γ continues the leg track it is associated with (its confidence
-  // enters Eq. 6 as d_c) instead of counting as static; it never starts a track. Real classifiers
-  // flicker around γ on a walking leg (leg_tracker tracks every cluster for this reason); false
-  // clusters still never start a track, and a track fed by them decays below c_min.
+  // enters Eq. 6 as d_c) instead of counting as static, if that track has moved (its odometer
+  // counted), belongs to a person, or had a detection ≥ γ within weak_only_static_s; it never
+  // starts a track. Real classifiers flicker around γ on
+  // a walking leg (leg_tracker tracks every cluster for this reason); a track on a static object
+  // still dies on weak votes, and its points stay in the free-space grid.
   bool weak_detections_continue = true;
+  double weak_only_static_s = 1.0;
   // A free leg track with no other free leg track within max_pair_distance_m, whose own path
   // reached single_leg_path_m and whose confidence is at least single_leg_min_confidence, starts a
   // person alone (confidence 0 = never): a person seen as one cluster (legs merged, or one behind

@@ -57,6 +57,9 @@ TEST(TrackerConfig, ReadsTheInitiationRules) {
   EXPECT_EQ(c.gate_m, 0.4);
   EXPECT_EQ(c.gate_speed_mps, 0.0);
   EXPECT_EQ(Load("{}").motion, InitiationMotion::kPathLength);
+  // The dead band matters only for path_length: a small δ is fine with displacement.
+  EXPECT_EQ(Load("motion: displacement\ndelta_m: 0.08\n").delta_m, 0.08);
+  EXPECT_THROW(Load("delta_m: 0.08\n"), config::ConfigError);  // below the 0.1 m dead band
 }
 
 }  // namespace

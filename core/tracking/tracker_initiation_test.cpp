@@ -134,6 +134,74 @@ TEST(TrackerInitiation, GateGrowsWithTheScanPeriod) {
   }
 }
 
+TEST(TrackerInitiation, PairPathCountsFromWhenThePairFormed) {
+  // Two legs each walk 1 m alone, meet and then stand side by side: they travelled δ in their
+  // lives, but not together, so no pair start.
+  Tracker tr(PairsOnly());
+  for (int k = 0; k * kDt <= 3.0; ++k) {
+    const double t = k * kDt, u = std::min(t, 1.0);
+    tr.Update(Scan(t, {{{u, 0.0}, 0.8}, {{1.0, 1.25 - u}, 0.8}}));
+  }
+  ASSERT_EQ(tr.Legs().size(), 2u);
+  for (const LegTrack& l : tr.Legs()) EXPECT_GE(l.path_m, 0.9);
+  EXPECT_TRUE(tr.People().empty());
+}
+
+TEST(TrackerInitiation, TwoCloseWalkingLegsStartOnePairNotOneLeggedPeople) {
+  Tracker tr;
+  for (int k = 0; k * kDt <= 2.0; ++k) {
+    const double t = k * kDt, swing = 0.15 * std::sin(2.0 * M_PI * t);
+    tr.Update(Scan(t, {{{t + swing, 0.12}, 0.8}, {{t - swing, -0.12}, 0.8}}));
+  }
+  EXPECT_EQ(tr.People().size(), 1u);
+  EXPECT_EQ(tr.Stats().people_started, 1u);
+  EXPECT_EQ(tr.Stats().people_started_single, 0u);  // each leg had the other near: the pair rule's
+}
+
+TEST(TrackerInitiation, ALoneLegOnStaticGroundDoesNotStart) {
+  // The same walking leg, over cells that hold non-leg points the whole time (a wall's end
+  // sliding along as the robot moves): not in free space, never a person.
+  std::vector<Eigen::Vector2d> wall;
+  for (int i = 0; i <= 40; ++i) wall.emplace_back(0.05 * i, 0.0);
+  Tracker tr;
+  for (int k = 0; k * kDt <= 1.5; ++k) tr.Update(Scan(k * kDt, {{{k * kDt, 0.0}, 0.8}}, {}, wall));
+  EXPECT_TRUE(tr.People().empty());
+}
+
+TEST(TrackerInitiation, ALegLeavingAPersonDoesNotStartAnotherAtOnce) {
+  // A walking pair becomes a person; from 3 s one leg drifts sideways at 1 m/s and leaves it
+  // when the legs are 0.8 m apart (t ≈ 3.56 s). It has walked metres in its life, but a
+  // one-legged start counts only its path since it left.
+  Tracker tr;
+  double left_at = -1.0;
+  for (int k = 0; k * kDt <= 3.7; ++k) {
+    const double t = k * kDt, side = 0.12 + std::max(0.0, t - 3.0);
+    tr.Update(Scan(t, {{{t, 0.12}, 0.8}, {{t, -side}, 0.8}}));
+    if (t < 3.0) continue;
+    if (left_at < 0.0 && 0.12 + side > 0.8) left_at = t;
+    ASSERT_EQ(tr.People().size(), 1u) << t;
+  }
+  EXPECT_GT(left_at, 0.0);
+  EXPECT_EQ(tr.Stats().people_started_single, 0u);
+}
+
+TEST(TrackerInitiation, AStaticTrackDoesNotLiveOnWeakVotes) {
+  // One strong vote on a table leg, then only weak ones (0.15 < γ): after weak_only_static_s the
+  // weak votes no longer feed the unmoving track, it is deleted, and the table leg's points fill
+  // the free-space grid.
+  Tracker tr;
+  const Eigen::Vector2d at(2.0, 0.0);
+  tr.Update(Scan(0.0, {{at, 0.8}}));
+  for (int k = 1; k * kDt <= 3.0; ++k) {
+    tr.Update(Scan(k * kDt, {}, {{{at, 0.15}, {at}}}));
+    if (k * kDt <= 1.0) {
+      ASSERT_EQ(tr.Legs().size(), 1u) << k;
+    }
+  }
+  EXPECT_TRUE(tr.Legs().empty());
+  EXPECT_FALSE(tr.IsFree(at));
+}
+
 TEST(TrackerInitiation, PaperConfigurationFileSwitchesTheRulesOff) {
   const config::Document d = config::LoadFile(MWF_SOURCE_DIR "/worlds/params/tracker_paper.yaml");
   config::MapReader root(d.root, d.file);

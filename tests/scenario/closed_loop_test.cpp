@@ -11,6 +11,8 @@
 #include "bench/eval/geometry_map.hpp"
 #include "bench/eval/trajectory_error.hpp"
 #include "bench/run/run_scenario.hpp"
+#include "core/config/yaml_reader.hpp"
+#include "core/tracking/tracker_config.hpp"
 
 namespace mwf::run {
 namespace {
@@ -156,17 +158,15 @@ TEST(ClosedLoop, TwoPeopleSettingOffTogetherSettlingCorrectsTheFirstChoice) {
     EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
   }, [](ResolvedRun& run) {
     run.follow.target.start_standing = false;
-    tracking::TrackerConfig& t = run.pipeline.tracker;
-    t.motion = tracking::InitiationMotion::kDisplacement;
-    t.weak_detections_continue = false;
-    t.single_leg_min_confidence = 0.0;
-    t.gate_m = 0.4;
-    t.gate_speed_mps = 0.0;
+    const config::Document d = config::LoadFile(std::string(MWF_SOURCE_DIR) + "/worlds/params/tracker_paper.yaml");
+    config::MapReader root(d.root, d.file);
+    config::MapReader t = root.Child("tracker");
+    run.pipeline.tracker = tracking::LoadTrackerConfig(t);
   });
 }
 
 // Scanners other than the UTM-30LX (any resolution and rate): a 5 Hz scan, a 1°/beam one (which
-// gets the coarse-scanner leg model) and a 360°, 0.5°/beam, 10 Hz one. The leader walks under a
+// gets legs_combined, as every resolution outside 0.3–0.45°) and a 360°, 0.5°/beam, 10 Hz one. The leader walks under a
 // metre before it waits for the robot; at 5 Hz its legs are paired too late to have walked δ, so it
 // is started standing in the selection zone after 2 s (TargetSelectorConfig::start_standing).
 TEST(ClosedLoop, FollowsAndFiltersWithOtherScanners) {

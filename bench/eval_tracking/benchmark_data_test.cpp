@@ -26,6 +26,8 @@ struct Pinned {
   std::size_t misses, false_positives, id_switches, ground_truth, frames;
 };
 constexpr Pinned kAtDefaults{114, 4, 0, 133, 873};  // MOTA 11.3 %
+// The same without /odom: the tracker runs on laser odometry (bag_run.hpp, laser_odometry).
+constexpr Pinned kWithoutOdometry{114, 6, 0, 133, 873};  // MOTA 9.8 %
 
 // Extracts the bag once per process into a folder of its own; "" when python3 cannot.
 std::string ExtractedBag() {
@@ -39,7 +41,7 @@ std::string ExtractedBag() {
   return path;
 }
 
-TEST(LegTrackerBenchmark, GeneralTrackingMoving1AtTheDefaults) {
+TEST(LegTrackerBenchmark, GeneralTrackingMoving1AtTheDefaultsWithAndWithoutOdometry) {
   if (!fs::exists(kZip)) GTEST_SKIP() << "../shared/data absent: " << kZip << " not found";
   const std::string bag = ExtractedBag();
   ASSERT_TRUE(!bag.empty() && fs::exists(bag)) << "could not extract " << kZip << " with python3 -m zipfile";
@@ -50,6 +52,9 @@ TEST(LegTrackerBenchmark, GeneralTrackingMoving1AtTheDefaults) {
   o.min_angle_rad = -80.0 * M_PI / 180.0;
   o.max_angle_rad = 12.0 * M_PI / 180.0;
   const BagRunResult r = RunOnBag(bag, o);
+  BagRunOptions no_odom = o;
+  no_odom.odom_topic.clear();
+  const BagRunResult lo = RunOnBag(bag, no_odom);
   fs::remove_all(fs::path(bag).parent_path());
 
   // The recording as documented in ../shared/data/README.md.
@@ -72,6 +77,15 @@ TEST(LegTrackerBenchmark, GeneralTrackingMoving1AtTheDefaults) {
   EXPECT_EQ(m.id_switches, kAtDefaults.id_switches) << m.ToJson();
   // clear_mot.py's own consistency check: ground truth = correct + switches + misses.
   EXPECT_EQ(m.ground_truth, m.correct + m.id_switches + m.misses) << m.ToJson();
+
+  // Without odometry (as a recording may come): laser odometry keeps the world still.
+  const ClearMotResult& l = lo.mot;
+  EXPECT_NE(lo.mount_source.find("laser odometry"), std::string::npos) << lo.mount_source;
+  EXPECT_EQ(l.frames, kWithoutOdometry.frames) << l.ToJson();
+  EXPECT_EQ(l.ground_truth, kWithoutOdometry.ground_truth) << l.ToJson();
+  EXPECT_EQ(l.misses, kWithoutOdometry.misses) << l.ToJson();
+  EXPECT_EQ(l.false_positives, kWithoutOdometry.false_positives) << l.ToJson();
+  EXPECT_EQ(l.id_switches, kWithoutOdometry.id_switches) << l.ToJson();
 }
 
 }  // namespace

@@ -213,10 +213,11 @@ void Tracker::UpdatePeople(double dt) {
     // Legs that drifted apart: the less confident one leaves the person.
     if (a && b && (a->filter.position() - b->filter.position()).norm() > config_.max_pair_distance_m) {
       const int slot = a->confidence < b->confidence ? 0 : 1;
-      (slot == 0 ? a : b)->person_id = 0;
-      (slot == 0 ? a : b)->free_since_path_m = (slot == 0 ? a : b)->path_m;
+      LegTrack*& released = slot == 0 ? a : b;
+      released->person_id = 0;
+      released->free_since_path_m = released->path_m;
       p.legs[slot] = 0;
-      (slot == 0 ? a : b) = nullptr;
+      released = nullptr;
     }
     if (!a && !b) {
       // Both legs lost (occlusion): coast at constant velocity, re-acquire a free leg nearby.
@@ -293,22 +294,14 @@ void Tracker::StartPeople() {
     LegTrack* a = FindLeg(ida);
     LegTrack* b = FindLeg(idb);
     if (a->person_id != 0 || b->person_id != 0) continue;
-    Person p;
-    p.id = next_person_id_++;
-    p.legs[0] = ida;
-    p.legs[1] = idb;
-    a->person_id = b->person_id = p.id;
-    RefreshPerson(p);
-    p.last_leg_stamp_s = last_stamp_;
-    people_.push_back(p);
+    StartPerson(*a, b);
     candidates_.erase(std::make_pair(ida, idb));
-    ++stats_.people_started;
     if (by_region) ++stats_.people_started_in_region;
   }
   // A lone leg track (its partner hidden behind it or merged into its cluster) that travelled
-  // single_leg_path_m on its own (since it started, or since it left a person) with a confident classification, in free space, starts a person
-  // with one leg. A leg
-  // with another free leg track within pairing distance is left to the pair rule above.
+  // single_leg_path_m on its own (since it started, or since it left a person) with a confident
+  // classification, in free space, starts a person with one leg. A leg with another free leg track
+  // within pairing distance is left to the pair rule above.
   if (config_.single_leg_min_confidence <= 0.0) return;
   auto has_partner = [&](const LegTrack& t) {
     for (const LegTrack& o : legs_)
@@ -322,16 +315,24 @@ void Tracker::StartPeople() {
         !(t.confidence >= config_.single_leg_min_confidence) ||
         !grid_.IsFree(t.filter.position(), last_stamp_) || has_partner(t))
       continue;
-    Person p;
-    p.id = next_person_id_++;
-    p.legs[0] = t.id;
-    t.person_id = p.id;
-    RefreshPerson(p);
-    p.last_leg_stamp_s = last_stamp_;
-    people_.push_back(p);
-    ++stats_.people_started;
+    StartPerson(t, nullptr);
     ++stats_.people_started_single;
   }
+}
+
+void Tracker::StartPerson(LegTrack& a, LegTrack* b) {
+  Person p;
+  p.id = next_person_id_++;
+  p.legs[0] = a.id;
+  a.person_id = p.id;
+  if (b != nullptr) {
+    p.legs[1] = b->id;
+    b->person_id = p.id;
+  }
+  RefreshPerson(p);
+  p.last_leg_stamp_s = last_stamp_;
+  people_.push_back(p);
+  ++stats_.people_started;
 }
 
 std::vector<PersonTrack> Tracker::People() const {

@@ -107,6 +107,8 @@ class Tracker {
   void DeleteLegs();
   void UpdatePeople(double dt_s);
   void StartPeople();
+  // Makes a person of leg a and, when given, leg b (both free), and counts the start.
+  void StartPerson(LegTrack& a, LegTrack* b);
   LegTrack* FindLeg(std::uint32_t id);
   const LegTrack* FindLeg(std::uint32_t id) const;
   std::uint32_t NearestFreeLeg(const Eigen::Vector2d& p, double max_dist) const;

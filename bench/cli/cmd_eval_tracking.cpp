@@ -36,7 +36,7 @@ void Run(const Args& a) {
   const auto r = mwf::eval_tracking::RunOnBag(a.in.bag, o);
   const auto& m = r.mot;
   std::printf("model: %s\n", r.model_path.c_str());
-  std::printf("laser mount: %s\n", r.mount_source.c_str());
+  std::printf("laser mount: %s; tracking frame: %s\n", r.mount_source.c_str(), r.tracking_frame.c_str());
   std::printf("sector: %.4f .. %.4f rad (%.2f .. %.2f deg), truth and tracks, laser frame\n", o.min_angle_rad,
               o.max_angle_rad, o.min_angle_rad * 180.0 / M_PI, o.max_angle_rad * 180.0 / M_PI);
   std::printf("scans: %zu (%zu bad), all scored; truth: %zu messages on %zu scans (%zu before the first scan, "

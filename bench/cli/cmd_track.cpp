@@ -36,11 +36,7 @@ void Run(const Args& a) {
               static_cast<unsigned long long>(st.resets));
   std::printf("people: %zu ids, present in %zu of %zu scans\n", ids.size(), person_scans, r.frames.size());
   std::printf("detector + tracker: %.3f ms per scan (wall clock)\n", r.mean_step_ms);
-  const char* frame = !a.in.o.odom_topic.empty() ? "odom"
-                      : a.in.o.laser_odometry     ? "laser odometry"
-                      : a.in.laser_pose.empty()   ? "scan"
-                                                  : "base";
-  std::printf("wrote %s and %s (frame: %s)\n", csv.c_str(), png.c_str(), frame);
+  std::printf("wrote %s and %s (frame: %s)\n", csv.c_str(), png.c_str(), r.tracking_frame.c_str());
 }
 
 const mwf::cli::Registrar kTrack("track", [](CLI::App& app) {

@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <stdexcept>
 
 #include "bench/eval_tracking/truth_frames.hpp"
 #include "core/perception/leg_detector.hpp"
-#include "core/slam/graph/local_trajectory_builder.hpp"
-#include "core/slam/graph/range_data.hpp"
+#include "core/slam/graph/laser_odometry.hpp"
 #include "core/tracking/detector_input.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
 #include "hw/ros_msgs/conversions.hpp"
@@ -211,40 +209,21 @@ BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
       topics);
   if (res.scans.empty()) throw std::runtime_error(bag_path + ": no usable scan on '" + opt.scan_topic + "'");
 
-  if (!opt.odom_topic.empty())
-    res.laser_in_base = LaserMount(bag, bag_path, opt, odom_child, res.scans.front().frame_id, &res.mount_source);
-  else if (opt.laser_in_base) {
-    res.laser_in_base = *opt.laser_in_base;
-    res.mount_source = "--laser-pose (given; no odometry: tracking in the base frame)";
-  } else {
-    res.mount_source = opt.laser_odometry ? "none (no odometry: laser odometry of the scan frame)"
-                                          : "none (no odometry: tracking in the scan frame)";
-  }
-  // Without odometry, the scans' own motion (scan-to-submap matching) stands in for it. Each scan is
-  // predicted at constant velocity: the local SLAM gets an odometry that integrates the last
-  // estimated step, scaled to the scan period (at most twice the last one), so a stretch where the
-  // scans constrain the motion little (a long corridor, open ground) keeps the robot's speed instead
-  // of stopping it.
+  // The tracking frame: odometry (through the mount), laser odometry, or the scan (or base) frame.
   std::vector<Pose2> laser_odom;
-  if (opt.odom_topic.empty() && opt.laser_odometry) {
-    slam::graph::GraphSlamConfig gc;
-    gc.laser_in_base = res.laser_in_base;
-    gc.match_interval_s = 0.0;  // every scan matched: the prediction's step is always between matches
-    slam::graph::LocalTrajectoryBuilder local(gc);
-    laser_odom.reserve(res.scans.size());
-    Pose2 predicted;  // the odometry given to local SLAM: the constant-velocity steps integrated
-    for (std::size_t k = 0; k < res.scans.size(); ++k) {
-      const LaserScan& s = res.scans[k];
-      if (k >= 2) {
-        const Pose2 step = laser_odom[k - 2].Inverse() * laser_odom[k - 1];
-        const double dt0 = res.scans[k - 1].stamp_s - res.scans[k - 2].stamp_s;
-        const double dt1 = s.stamp_s - res.scans[k - 1].stamp_s;
-        const double u = dt0 > 0.0 ? std::min(dt1 / dt0, 2.0) : 1.0;
-        predicted = predicted * Pose2{u * step.x, u * step.y, u * step.theta};
-      }
-      laser_odom.push_back(
-          local.AddRangeData(s.stamp_s, slam::graph::ScanToRangeData(s, gc.laser_in_base, gc.preprocess), predicted)
-              .local_pose);
+  if (!opt.odom_topic.empty()) {
+    res.laser_in_base = LaserMount(bag, bag_path, opt, odom_child, res.scans.front().frame_id, &res.mount_source);
+    res.tracking_frame = "odom";
+  } else {
+    if (opt.laser_in_base) res.laser_in_base = *opt.laser_in_base;
+    res.mount_source = opt.laser_in_base ? "--laser-pose (given; no odometry)" : "none (no odometry)";
+    if (opt.laser_odometry) {
+      slam::graph::GraphSlamConfig gc;
+      gc.laser_in_base = res.laser_in_base;
+      laser_odom = slam::graph::LaserOdometry(res.scans, gc);
+      res.tracking_frame = "laser odometry";
+    } else {
+      res.tracking_frame = opt.laser_in_base ? "base" : "scan";
     }
   }
 

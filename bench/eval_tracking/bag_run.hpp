@@ -32,7 +32,7 @@ struct BagRunOptions {
   std::string scan_topic;        // sensor_msgs/LaserScan
   std::string odom_topic;        // nav_msgs/Odometry; empty = laser odometry, or the scan frame
   // Without an odometry topic: the scans' own motion by scan-to-submap matching (the graph back
-  // end's local SLAM, core/slam/graph/local_trajectory_builder.hpp), so that the world stands still
+  // end's local SLAM, core/slam/graph/laser_odometry.hpp), so that the world stands still
   // in the tracking frame as it does with wheel odometry; false = track in the scan frame.
   bool laser_odometry = true;
   std::string truth_topic;       // people with ids (leg_tracker/Person, leg_tracker/PersonArray, or a
@@ -78,6 +78,7 @@ struct BagRunResult {
   std::string model_path;         // the forest used
   Pose2 laser_in_base;            // the mount used
   std::string mount_source;       // where it came from, for the user ("/tf: base_link -> left_laser ...")
+  std::string tracking_frame;     // "odom", "laser odometry", "base" (a mount, no odometry) or "scan"
   tracking::TrackerStats tracker_stats;
   ClearMotResult mot;             // valid when a truth topic was given
   double mean_step_ms = 0.0;      // detector + tracker time per scan (wall clock)

@@ -232,13 +232,14 @@ TEST(BagRun, LaserOdometryOfAStandingScannerStaysPut) {
   const std::string bag = WriteBag(Spec(Truth::kArray));
   BagRunOptions o = Options();
   const BagRunResult lo = RunOnBag(bag, o);
-  EXPECT_NE(lo.mount_source.find("laser odometry"), std::string::npos) << lo.mount_source;
+  EXPECT_EQ(lo.tracking_frame, "laser odometry");
   for (const ScanFrame& f : lo.frames) {
     ASSERT_LT(f.scan_in_odom.Translation().norm(), 0.05) << f.stamp_s;
     ASSERT_LT(std::abs(f.scan_in_odom.theta), 0.02) << f.stamp_s;
   }
   o.laser_odometry = false;
   const BagRunResult raw = RunOnBag(bag, o);
+  EXPECT_EQ(raw.tracking_frame, "scan");
   for (const ScanFrame& f : raw.frames) ASSERT_EQ(f.scan_in_odom.Translation().norm(), 0.0);
   EXPECT_GT(lo.mot.Mota(), 0.6) << lo.mot.ToJson();
   EXPECT_NEAR(lo.mot.Mota(), raw.mot.Mota(), 0.05) << lo.mot.ToJson() << " " << raw.mot.ToJson();

@@ -80,7 +80,7 @@ TEST(LegTrackerBenchmark, GeneralTrackingMoving1AtTheDefaultsWithAndWithoutOdome
 
   // Without odometry (as a recording may come): laser odometry keeps the world still.
   const ClearMotResult& l = lo.mot;
-  EXPECT_NE(lo.mount_source.find("laser odometry"), std::string::npos) << lo.mount_source;
+  EXPECT_EQ(lo.tracking_frame, "laser odometry");
   EXPECT_EQ(l.frames, kWithoutOdometry.frames) << l.ToJson();
   EXPECT_EQ(l.ground_truth, kWithoutOdometry.ground_truth) << l.ToJson();
   EXPECT_EQ(l.misses, kWithoutOdometry.misses) << l.ToJson();

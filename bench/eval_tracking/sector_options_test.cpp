@@ -6,16 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/config/testing/error_of.hpp"
+
 namespace mwf::eval_tracking {
 namespace {
 
 std::string ErrorOf(const SectorOptions& o) {
-  try {
-    SectorFromOptions(o);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
+  return config::testing::ErrorOf<std::runtime_error>([&] { SectorFromOptions(o); });
 }
 
 TEST(SectorOptions, RadiansDegreesAndNone) {

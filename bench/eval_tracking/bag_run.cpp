@@ -38,21 +38,6 @@ std::vector<MotObject> FromPeople(const ros_msgs::PersonArray& a, std::optional<
   return out;
 }
 
-// Header-less PersonArray: uint32 count, then per person 7 float64 (pose) and a uint32 id.
-std::vector<MotObject> DecodeHeaderless(std::span<const std::uint8_t> data) {
-  ros_msgs::RosReader r(data, "people array without header");
-  std::vector<MotObject> out(r.GetLength("people", 7 * 8 + 4));
-  for (MotObject& o : out) {
-    const double x = r.Get<double>("people[].pose.position.x");
-    const double y = r.Get<double>("people[].pose.position.y");
-    for (int i = 0; i < 5; ++i) r.Get<double>("people[].pose");
-    o.id = r.Get<std::uint32_t>("people[].id");
-    o.position = {x, y};
-  }
-  r.ExpectEnd();
-  return out;
-}
-
 // Base pose at time t from odometry sorted by stamp (linear interpolation, clamped at the ends).
 Pose2 PoseAt(const std::vector<Odometry>& odom, double t) {
   if (odom.empty()) return {};
@@ -132,7 +117,9 @@ std::vector<MotObject> DecodeTruthPeople(const rosbag::BagMessage& m, std::optio
   if (type.md5sum == ros_msgs::PersonArrayType().md5sum) return FromPeople(ros_msgs::DecodePersonArray(m.data), stamp_s);
   // Unknown type name: by layout.
   try {
-    return DecodeHeaderless(m.data);
+    std::vector<MotObject> out;
+    for (const ros_msgs::Person& p : ros_msgs::DecodePeopleNoHeader(m.data)) out.push_back(FromPerson(p));
+    return out;
   } catch (const ros_msgs::DecodeError&) {
   }
   if (m.data.size() == 7 * 8 + 4) return {FromPerson(ros_msgs::DecodePerson(m.data))};

@@ -230,6 +230,14 @@ Person DecodePerson(std::span<const std::uint8_t> data) {
   return m;
 }
 
+std::vector<Person> DecodePeopleNoHeader(std::span<const std::uint8_t> data) {
+  RosReader r(data, "people array without header");
+  std::vector<Person> people(r.GetLength("people", kPoseBytes + 4));
+  for (Person& p : people) p = GetPerson(r, true);
+  r.ExpectEnd();
+  return people;
+}
+
 PersonArray DecodePersonArray(std::span<const std::uint8_t> data) {
   RosReader r(data, "leg_tracker/PersonArray");
   PersonArray m;

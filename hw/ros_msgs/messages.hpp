@@ -126,6 +126,8 @@ TwistMsg DecodeTwist(std::span<const std::uint8_t> data);
 OdometryMsg DecodeOdometry(std::span<const std::uint8_t> data);
 Person DecodePerson(std::span<const std::uint8_t> data);  // exactly 60 bytes: Pose (7 float64), uint32 id
 PersonArray DecodePersonArray(std::span<const std::uint8_t> data);
+// PersonArray's people without its header (uint32 count, then Person each), as some recorders write.
+std::vector<Person> DecodePeopleNoHeader(std::span<const std::uint8_t> data);
 BeamLabels DecodeBeamLabels(std::span<const std::uint8_t> data);  // also rejects arrays of unequal size
 
 // sensor_msgs/LaserScan from an mwf scan: header seq = `seq`, stamp = scan.stamp_s (nearest ns),

@@ -178,7 +178,8 @@ BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
           }
           return;
         }
-        if (last_scan_bad) {  // its scan was dropped: no frame to score it in (README "Not covered")
+        // Its scan was dropped: no frame to score it in (bench/eval_tracking/README.md, "Not covered").
+        if (last_scan_bad) {
           ++res.truth_after_bad_scan;
           return;
         }

@@ -45,8 +45,8 @@ struct RbpfConfig {
   // which GMapping approximates by the score's mode alone (w = 0). Where the scan constrains a
   // direction weakly (a long plain corridor) the score is nearly flat along it, and without the
   // prior each update's climb moves the pose by the map's discretisation noise there; with frequent
-  // updates that adds up (README). Used by the Gaussian proposal only (GMapping's climbs from a
-  // motion sample), and not after bad odometry, whose prediction is not trusted.
+  // updates that adds up (core/slam/rbpf/README.md). Used by the Gaussian proposal only (GMapping's
+  // climbs from a motion sample), and not after bad odometry, whose prediction is not trusted.
   double motion_prior_weight = 0.0;
   double linear_update_m = 1.0;      // process a scan after the robot moved this far ...
   double angular_update_rad = 0.5;   // ... or turned this much (and always the first scan)

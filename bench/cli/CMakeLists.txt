@@ -2,7 +2,7 @@
 # with mwf_cli_link(...) from their own CMakeLists and linked at the end of the top-level file.
 file(GLOB MWF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(mwf ${MWF_CLI_SOURCES})
-target_link_libraries(mwf PRIVATE CLI11::CLI11)
+target_link_libraries(mwf PRIVATE CLI11::CLI11 mwf_runner mwf_recordings mwf_slam_factory)
 target_include_directories(mwf PRIVATE ${PROJECT_SOURCE_DIR})
 mwf_warnings(mwf)
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "bench/cli/command.hpp"
+#include "bench/cli/module_params.hpp"
 #include "bench/run/run_outputs.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
 #include "hw/ros_msgs/conversions.hpp"
@@ -23,6 +24,34 @@ struct RunArgs {
   bool no_bag = false;
   bool no_images = false;
   bool check = false;
+  mwf::cli::ParamArgs params;
+};
+
+// What the robot made of each scan, into the run's bag: the filtered scan, tracked people and
+// detected legs.
+class PipelineBagSink : public mwf::runner::Sink {
+ public:
+  explicit PipelineBagSink(mwf::sim::BagRecorder& bag) : bag_(bag) {}
+  void OnScan(const mwf::runner::ScanStep& step) override {
+    namespace rm = mwf::ros_msgs;
+    const mwf::pipeline::ScanResult& r = step.result;
+    if (!r.used) return;
+    rm::WriteLaserScan(bag_.writer(), rm::kScanFilteredTopic, r.filtered.scan);
+    const rm::Time t = rm::Time::FromSec(step.scan.stamp_s);
+    rm::Header odom_header;
+    odom_header.stamp = t;
+    odom_header.frame_id = "odom";
+    rm::WriteMessage(bag_.writer(), rm::kPeopleTopic, t, rm::PersonArrayFromTracks(r.people, odom_header));
+    rm::PoseArray legs;
+    legs.header.stamp = t;
+    legs.header.frame_id = step.scan.frame_id;
+    for (const auto& cl : r.clusters)
+      if (cl.is_leg) legs.poses.push_back(rm::PoseFromPose2(mwf::Pose2{cl.centre.x(), cl.centre.y(), 0.0}));
+    rm::WriteMessage(bag_.writer(), rm::kLegsTopic, t, legs);
+  }
+
+ private:
+  mwf::sim::BagRecorder& bag_;
 };
 
 double WallClockS() {
@@ -37,6 +66,9 @@ void Run(RunArgs& a, CLI::App* c) {
                                       : mwf::run::Drive::kAuto;
   a.o.write_bag = !a.no_bag;
   a.o.write_images = !a.no_images;
+  a.o.config = a.params.config;
+  a.o.slam_config = a.params.slam_config;
+  a.o.set = a.params.set;
   const mwf::run::ResolvedRun run = mwf::run::ResolveRun(a.o);
   if (a.check) {  // everything validated: show what the run would use, run nothing
     std::printf("%s\n", YAML::Dump(mwf::run::RunToYaml(run)).c_str());
@@ -46,28 +78,14 @@ void Run(RunArgs& a, CLI::App* c) {
 
   mwf::run::RunHooks hooks;
   std::unique_ptr<mwf::sim::BagRecorder> bag;
+  std::unique_ptr<PipelineBagSink> bag_sink;
   mwf::sim::PathRecorder paths;
   hooks.observers.push_back(&paths);
   if (run.options.write_bag) {
     bag = std::make_unique<mwf::sim::BagRecorder>(partial + "/log.bag", run.sim.laser.mount);
     hooks.observers.push_back(bag.get());
-    // What the robot made of each scan: the filtered scan, tracked people and detected legs.
-    hooks.on_scan = [&bag](const mwf::sim::ScanFrame& frame, const mwf::pipeline::ScanResult& r) {
-      namespace rm = mwf::ros_msgs;
-      if (!r.used) return;
-      rm::WriteLaserScan(bag->writer(), rm::kScanFilteredTopic, r.filtered.scan);
-      const rm::Time t = rm::Time::FromSec(frame.scan.stamp_s);
-      rm::Header odom_header;
-      odom_header.stamp = t;
-      odom_header.frame_id = "odom";
-      rm::WriteMessage(bag->writer(), rm::kPeopleTopic, t, rm::PersonArrayFromTracks(r.people, odom_header));
-      rm::PoseArray legs;
-      legs.header.stamp = t;
-      legs.header.frame_id = frame.scan.frame_id;
-      for (const auto& cl : r.clusters)
-        if (cl.is_leg) legs.poses.push_back(rm::PoseFromPose2(mwf::Pose2{cl.centre.x(), cl.centre.y(), 0.0}));
-      rm::WriteMessage(bag->writer(), rm::kLegsTopic, t, legs);
-    };
+    bag_sink = std::make_unique<PipelineBagSink>(*bag);
+    hooks.sinks.push_back(bag_sink.get());
   }
   std::printf("mwf run: %s (%s, seed %llu), slam %s, filter %s, %s, %.0f s of sim time\n", run.scenario.name.c_str(),
               run.scenario.file.c_str(), static_cast<unsigned long long>(run.seed), run.options.slam.c_str(),
@@ -113,16 +131,7 @@ const mwf::cli::Registrar kRun("run", [](CLI::App& app) {
   c->add_option("--seed", a->seed, "Seed (default: the scenario's)");
   c->add_option("--out", a->o.out_dir, "Run folder (default out/<scenario>/<slam>-<filtered|raw>-s<seed>)");
   c->add_option("--gt-map", a->o.gt_map_yaml, "map.yaml of the no-people run: ADNN as in the paper");
-  c->add_option("--set", a->o.set,
-                 "Override a module parameter of the scenario (and of --slam-config), SECTION.KEY=VALUE "
-                 "(repeatable), e.g. "
-                 "--set filter.zeta_m=0.3 --set perception.cluster_distance_m=0.1")
-      ->allow_extra_args(false)  // one value per --set, so a scenario after it stays positional
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  c->add_option("--slam-config", a->o.slam_config,
-                 "Config file of the SLAM back end chosen by --slam (its keys, as for mwf slam --config), applied over "
-                 "the scenario's parameters of that back end and under --set, e.g. worlds/params/rbpf_clearpath.yaml")
-      ->check(CLI::ExistingFile);
+  mwf::cli::AddParamOptions(c, a->params, true);
   c->add_flag("--no-bag", a->no_bag, "Do not write log.bag");
   c->add_flag("--check", a->check, "Validate the scenario and every module's parameters, print the resolved run.yaml, run nothing");
   c->add_flag("--no-images", a->no_images, "Do not render PNG images");

@@ -7,18 +7,22 @@
 #include <string>
 #include <vector>
 
+#include "bench/cli/module_params.hpp"
 #include "bench/eval_tracking/bag_outputs.hpp"
 #include "bench/eval_tracking/bag_run.hpp"
+#include "core/runner/pipeline_config.hpp"
 
 namespace mwf::eval_tracking {
 
 struct BagCliArgs {
-  std::string bag, config, model;
+  std::string bag, model;
+  cli::ParamArgs params;  // --config, --set
   std::vector<double> laser_pose;  // --laser-pose x y theta (as `mwf slam`)
   BagRunOptions o;
 };
 
-// The bag argument and --scan-topic, --odom-topic, --no-laser-odometry, --model, --config, --laser-pose.
+// The bag argument and --scan-topic, --odom-topic, --no-laser-odometry, --model, --laser-pose, and the
+// module parameters (--config, --set) as every command takes them.
 inline void AddBagCliOptions(CLI::App* c, BagCliArgs& a) {
   c->add_option("bag", a.bag, "ROS 1 bag (format 2.0)")->required();
   c->add_option("--scan-topic", a.o.scan_topic, "sensor_msgs/LaserScan topic")->required();
@@ -32,13 +36,22 @@ inline void AddBagCliOptions(CLI::App* c, BagCliArgs& a) {
                 "from the odometry child frame to the scans' frame_id; an error when /tf has none)")
       ->expected(3);
   c->add_option("--model", a.model, "leg forest model (default: the shipped one for the scan resolution)");
-  c->add_option("--config", a.config, "YAML with optional tracker: and perception: sections");
+  cli::AddParamOptions(c, a.params, false);
 }
 
-// Applies --config, --model and --laser-pose to the run options.
+// Applies --config, --set, --model and --laser-pose to the run options (the perception and tracker
+// sections; the leg model for the bag's scanner unless --model or perception.model_path names one).
 inline BagRunOptions ResolveBagCliArgs(const BagCliArgs& a) {
   BagRunOptions o = a.o;
-  if (!a.config.empty()) LoadRunConfig(a.config, o);
+  const std::vector<config::Override> overrides = cli::ParamOverrides(a.params, "none");
+  config::WithOverrideNames(overrides, "parameters", [&] {
+    YAML::Node root = cli::ParamDocument(overrides);
+    config::MapReader params(root, "--config/--set", "parameters");
+    const runner::ModuleConfigs m = runner::LoadPipelineConfig(params, runner::SourceInfo{});
+    params.Finish();
+    o.perception = m.pipeline.perception;
+    o.tracker = m.pipeline.tracker;
+  });
   if (!a.model.empty()) o.perception.model_path = a.model;
   if (a.laser_pose.size() == 3) o.laser_in_base = Pose2{a.laser_pose[0], a.laser_pose[1], a.laser_pose[2]};
   return o;

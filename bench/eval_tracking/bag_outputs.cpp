@@ -64,18 +64,4 @@ void RenderTracks(const BagRunResult& run, const std::string& path, double max_r
   canvas.SavePng(path);
 }
 
-void LoadRunConfig(const std::string& yaml_path, BagRunOptions& options) {
-  const config::Document d = config::LoadFile(yaml_path);
-  config::MapReader root(d.root, d.file);
-  if (root.Has("tracker")) {
-    config::MapReader t = root.Child("tracker");
-    options.tracker = tracking::LoadTrackerConfig(t);
-  }
-  if (root.Has("perception")) {
-    config::MapReader p = root.Child("perception");
-    options.perception = perception::LoadPerceptionConfig(p);
-  }
-  root.Finish();
-}
-
 }  // namespace mwf::eval_tracking

@@ -28,8 +28,4 @@ ScanCloud CollectScanCloud(const BagRunResult& run, double max_range_m);
 // from the sensor are left out so the picture stays local.
 void RenderTracks(const BagRunResult& run, const std::string& path, double max_range_m = 12.0);
 
-// Reads optional `tracker:` and `perception:` mappings of a YAML file into the options
-// (unknown top-level keys rejected, errors name file:line and key).
-void LoadRunConfig(const std::string& yaml_path, BagRunOptions& options);
-
 }  // namespace mwf::eval_tracking

@@ -10,23 +10,17 @@
 
 #include "bench/eval_tracking/truth_frames.hpp"
 #include "core/perception/leg_detector.hpp"
-#include "core/slam/graph/laser_odometry.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "core/runner/recording.hpp"
+#include "core/runner/runner.hpp"
 #include "core/tracking/detector_input.hpp"
-#include "hw/ros_msgs/bag_io.hpp"
-#include "hw/ros_msgs/conversions.hpp"
+#include "hw/recordings/bag_recording.hpp"
 #include "hw/ros_msgs/messages.hpp"
 #include "hw/ros_msgs/ros_serialization.hpp"
-#include "hw/ros_msgs/tf_tree.hpp"
 #include "hw/rosbag/bag_reader.hpp"
 
 namespace mwf::eval_tracking {
 namespace {
-
-// A chain link may move this much over the bag and still count as a fixed mount.
-constexpr double kMountShiftTolerance_m = 0.01;
-constexpr double kMountTurnTolerance_rad = 0.0175;  // 1 degree
-// The scan plane may tilt this much from the base's plane (a level mount is ~0).
-constexpr double kMountTiltTolerance_rad = 0.2;
 
 MotObject FromPerson(const ros_msgs::Person& p) { return {p.id, {p.pose.position.x, p.pose.position.y}}; }
 
@@ -36,65 +30,6 @@ std::vector<MotObject> FromPeople(const ros_msgs::PersonArray& a, std::optional<
   std::vector<MotObject> out;
   for (const ros_msgs::Person& p : a.people) out.push_back(FromPerson(p));
   return out;
-}
-
-// Base pose at time t from odometry sorted by stamp (linear interpolation, clamped at the ends).
-Pose2 PoseAt(const std::vector<Odometry>& odom, double t) {
-  if (odom.empty()) return {};
-  if (t <= odom.front().stamp_s) return odom.front().pose;
-  if (t >= odom.back().stamp_s) return odom.back().pose;
-  const auto it = std::lower_bound(odom.begin(), odom.end(), t,
-                                   [](const Odometry& o, double s) { return o.stamp_s < s; });
-  const Odometry& b = *it;
-  const Odometry& a = *(it - 1);
-  const double span = b.stamp_s - a.stamp_s;
-  const double u = span > 0.0 ? (t - a.stamp_s) / span : 0.0;
-  return {a.pose.x + u * (b.pose.x - a.pose.x), a.pose.y + u * (b.pose.y - a.pose.y),
-          WrapAngle(a.pose.theta + u * WrapAngle(b.pose.theta - a.pose.theta))};
-}
-
-// The scan frame on the odometry child frame: the option, the identity when both are one frame, or
-// the /tf chain; *source says which.
-Pose2 LaserMount(const rosbag::BagReader& bag, const std::string& bag_path, const BagRunOptions& opt,
-                 const std::string& base_frame, const std::string& scan_frame, std::string* source) {
-  if (opt.laser_in_base) {
-    *source = "--laser-pose (given)";
-    return *opt.laser_in_base;
-  }
-  const std::string base = ros_msgs::NormalizeFrameId(base_frame), laser = ros_msgs::NormalizeFrameId(scan_frame);
-  if (base == laser) {
-    *source = "identity: the scans' frame '" + laser + "' is the child frame of " + opt.odom_topic;
-    return {};
-  }
-  const ros_msgs::TfTree tree = ros_msgs::ReadTfTree(bag);
-  const std::string hint = "; give the mount with --laser-pose X Y THETA_RAD (the scan frame on the base)";
-  std::optional<ros_msgs::Mount> m;
-  try {
-    m = tree.FindMount(base, laser);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(bag_path + ": " + e.what() + hint);
-  }
-  if (!m) {
-    std::string frames;
-    for (const std::string& f : tree.Frames()) frames += " " + f;
-    throw std::runtime_error(bag_path + ": no /tf or /tf_static chain from '" + base + "' (child frame of " +
-                             opt.odom_topic + ") to '" + laser + "' (frame of " + opt.scan_topic + "); tf frames:" +
-                             (frames.empty() ? std::string(" none") : frames) + hint);
-  }
-  if (m->max_shift_m > kMountShiftTolerance_m || m->max_turn_rad > kMountTurnTolerance_rad) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, " moves in /tf (up to %.3f m and %.4f rad from its first value)", m->max_shift_m,
-                  m->max_turn_rad);
-    throw std::runtime_error(bag_path + ": the mount " + m->Describe() + buf + ": not a fixed mount" + hint);
-  }
-  if (m->tilt_rad > kMountTiltTolerance_rad) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, " tilts the scan plane by %.3f rad from the base's plane", m->tilt_rad);
-    throw std::runtime_error(bag_path + ": the mount " + m->Describe() + buf +
-                             " (an upside-down or tilted laser is not supported)" + hint);
-  }
-  *source = "/tf: " + m->Describe();
-  return m->pose;
 }
 
 }  // namespace
@@ -133,107 +68,91 @@ std::vector<MotObject> DecodeTruthPeople(const rosbag::BagMessage& m, std::optio
   }
 }
 
-BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
-  const rosbag::BagReader bag(bag_path);
-  auto require = [&](const std::string& topic) {
-    if (bag.FindConnection(topic) == nullptr) {
-      std::string topics;
-      for (const std::string& t : bag.Topics()) topics += " " + t;
-      throw std::runtime_error(bag_path + ": no topic '" + topic + "' (topics:" + topics + ")");
-    }
-  };
-  require(opt.scan_topic);
-  if (!opt.truth_topic.empty()) require(opt.truth_topic);
-  std::vector<Odometry> odom;
-  std::string odom_child;
-  if (!opt.odom_topic.empty()) {
-    require(opt.odom_topic);
-    for (const auto& m : ros_msgs::ReadTopic<ros_msgs::OdometryMsg>(bag, opt.odom_topic)) {
-      if (odom.empty()) odom_child = m.msg.child_frame_id;
-      odom.push_back(ros_msgs::OdometryToMwf(m.msg));
-    }
-    if (odom.empty()) throw std::runtime_error(bag_path + ": no message on '" + opt.odom_topic + "'");
-    std::stable_sort(odom.begin(), odom.end(), [](const Odometry& a, const Odometry& b) { return a.stamp_s < b.stamp_s; });
+namespace {
+
+// The tracker's state after every scan, in scan order (skipped scans included, with the last
+// known scan pose: their tracks are those of the scan before).
+class FrameSink : public runner::Sink {
+ public:
+  explicit FrameSink(std::vector<ScanFrame>& frames, const Pose2& laser_in_base)
+      : frames_(frames), last_scan_in_odom_(Pose2{} * laser_in_base) {}
+  void OnScan(const runner::ScanStep& step) override {
+    if (step.result.used) last_scan_in_odom_ = step.result.scan_in_odom;
+    ScanFrame f;
+    f.stamp_s = step.scan.stamp_s;
+    f.scan_in_odom = last_scan_in_odom_;
+    f.accepted = step.result.used;
+    f.people_in_odom = step.pipeline.tracker().People();
+    frames_.push_back(std::move(f));
   }
 
+ private:
+  std::vector<ScanFrame>& frames_;
+  Pose2 last_scan_in_odom_;
+};
+
+}  // namespace
+
+BagRunResult RunOnBag(const std::string& bag_path, const BagRunOptions& opt) {
   BagRunResult res;
   std::vector<TruthMessage> pending;
-  std::vector<std::string> topics = {opt.scan_topic};
-  if (!opt.truth_topic.empty()) topics.push_back(opt.truth_topic);
-  bool last_scan_bad = false;  // the last scan record could not be used
-  bag.ForEach(
-      [&](const rosbag::BagMessage& m) {
-        if (m.topic() == opt.scan_topic) {
-          last_scan_bad = true;
-          try {
-            LaserScan s = ros_msgs::DecodeLaserScan(m.data);
-            if (CheckScanConsistency(s).has_value()) {
-              ++res.bad_scans;
-              return;
-            }
-            res.scans.push_back(std::move(s));
-            last_scan_bad = false;
-          } catch (const ros_msgs::DecodeError&) {
-            ++res.bad_scans;
-          }
-          return;
-        }
-        // Its scan was dropped: no frame to score it in (bench/eval_tracking/README.md, "Not covered").
-        if (last_scan_bad) {
-          ++res.truth_after_bad_scan;
-          return;
-        }
-        TruthMessage t;
-        t.scan_before = static_cast<long>(res.scans.size()) - 1;
-        try {
-          t.people = DecodeTruthPeople(m, &t.stamp_s);
-        } catch (const std::runtime_error& e) {
-          char at[64];
-          std::snprintf(at, sizeof at, " at record time %.6f s: ", m.time.ToSec());
-          throw std::runtime_error(bag_path + ": topic '" + opt.truth_topic + "'" + at + e.what());
-        }
-        pending.push_back(std::move(t));
-      },
-      topics);
-  if (res.scans.empty()) throw std::runtime_error(bag_path + ": no usable scan on '" + opt.scan_topic + "'");
+  recordings::BagRecordingOptions ro;
+  ro.scan_topic = opt.scan_topic;
+  ro.odom_topic = opt.odom_topic;
+  ro.laser_in_base = opt.laser_in_base;
+  if (!opt.truth_topic.empty()) ro.other_topics = {opt.truth_topic};
+  ro.on_other = [&](const rosbag::BagMessage& m, std::size_t scans_kept, bool last_scan_dropped) {
+    // Its scan was dropped: no frame to score it in (bench/eval_tracking/README.md, "Not covered").
+    if (last_scan_dropped) {
+      ++res.truth_after_bad_scan;
+      return;
+    }
+    TruthMessage t;
+    t.scan_before = static_cast<long>(scans_kept) - 1;
+    try {
+      t.people = DecodeTruthPeople(m, &t.stamp_s);
+    } catch (const std::runtime_error& e) {
+      char at[64];
+      std::snprintf(at, sizeof at, " at record time %.6f s: ", m.time.ToSec());
+      throw std::runtime_error(bag_path + ": topic '" + opt.truth_topic + "'" + at + e.what());
+    }
+    pending.push_back(std::move(t));
+  };
+  recordings::BagRecording bag = recordings::LoadBagRecording(bag_path, ro);
+  runner::Recording& rec = bag.recording;
+  res.bad_scans = bag.bad_scans;
+  res.laser_in_base = rec.info.laser_in_base;
+  res.mount_source = rec.info.laser_in_base_source;
 
   // The tracking frame: odometry (through the mount), laser odometry, or the scan (or base) frame.
-  std::vector<Pose2> laser_odom;
   if (!opt.odom_topic.empty()) {
-    res.laser_in_base = LaserMount(bag, bag_path, opt, odom_child, res.scans.front().frame_id, &res.mount_source);
     res.tracking_frame = "odom";
+  } else if (opt.laser_odometry) {
+    runner::UseLaserOdometry(rec);
+    res.tracking_frame = "laser odometry";
   } else {
-    if (opt.laser_in_base) res.laser_in_base = *opt.laser_in_base;
-    res.mount_source = opt.laser_in_base ? "--laser-pose (given; no odometry)" : "none (no odometry)";
-    if (opt.laser_odometry) {
-      slam::graph::GraphSlamConfig gc;
-      gc.laser_in_base = res.laser_in_base;
-      laser_odom = slam::graph::LaserOdometry(res.scans, gc);
-      res.tracking_frame = "laser odometry";
-    } else {
-      res.tracking_frame = opt.laser_in_base ? "base" : "scan";
-    }
+    runner::MakeStationary(rec);
+    res.tracking_frame = opt.laser_in_base ? "base" : "scan";
   }
 
-  // Detector with the configured or default forest.
-  perception::PerceptionConfig pcfg = opt.perception;
-  if (pcfg.model_path.empty()) pcfg.model_path = perception::DefaultModelPath(res.scans.front().angle_increment);
-  res.model_path = pcfg.model_path;
-  const perception::LegDetector detector(pcfg);
-  tracking::Tracker tracker(opt.tracker);
+  // Detector (the configured forest, or the shipped one for the scanner) and tracker, no SLAM.
+  pipeline::PipelineConfig pc;
+  pc.perception = opt.perception;
+  perception::ChooseLegModel(pc.perception, rec.info.angle_increment_rad);
+  pc.tracker = opt.tracker;
+  pc.laser_in_base = res.laser_in_base;
+  res.model_path = pc.perception.model_path;
+  pipeline::Pipeline pipe(pc, perception::LegDetector(pc.perception), nullptr);
+  runner::Runner runner(pipe);
+  FrameSink frames(res.frames, res.laser_in_base);
+  runner.AddSink(&frames);
+  runner::RecordingSource source(rec);
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < res.scans.size(); ++k) {
-    const LaserScan& s = res.scans[k];
-    ScanFrame f;
-    f.stamp_s = s.stamp_s;
-    f.scan_in_odom = (laser_odom.empty() ? PoseAt(odom, s.stamp_s) : laser_odom[k]) * res.laser_in_base;
-    f.accepted = tracking::TrackScan(detector, tracker, s, f.scan_in_odom);
-    f.people_in_odom = tracker.People();
-    res.frames.push_back(std::move(f));
-  }
+  runner.Run(source);
   const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  res.mean_step_ms = total_ms / static_cast<double>(res.scans.size());
-  res.tracker_stats = tracker.Stats();
+  res.mean_step_ms = total_ms / static_cast<double>(rec.scans.size());
+  res.tracker_stats = pipe.tracker().Stats();
+  res.scans = std::move(rec.scans);
   if (opt.truth_topic.empty()) return res;
 
   // Truth → one frame per scan, then CLEAR-MOT at every scan.

@@ -7,7 +7,9 @@
 //    after the tracker has taken the scan (clear_mot.py reads /people_tracked from the same gap);
 //    truth messages before the first scan belong to no frame;
 //  * truth and tracks are compared in the scan (laser) frame: the tracker runs in the odometry frame
-//    and its tracks are mapped back by scan_in_odom = odom_pose(t) ∘ laser_in_base;
+//    and its tracks are mapped back by scan_in_odom = odom_pose(t) ∘ laser_in_base (odometry
+//    interpolated at the scan stamp by InterpolateOdometry; a scan outside the odometry is skipped
+//    by the pipeline and scored with the tracks and pose of the scan before);
 //  * only people whose bearing atan2(y, x) in the laser frame lies in [min_angle, max_angle] count,
 //    truth and tracks alike (clear_mot.py: constrain_to_specific_angle, bounds inclusive);
 //  * CLEAR-MOT rules of clear_mot.hpp (match < T = 0.75 m, switches both ways).
@@ -90,7 +92,8 @@ struct BagRunResult {
 // header-less layouts, and for a zero stamp). Throws std::runtime_error when the bytes fit no layout.
 std::vector<MotObject> DecodeTruthPeople(const rosbag::BagMessage& message, std::optional<double>* stamp_s);
 
-// Reads the bag, runs detector + tracker on every scan of scan_topic (model: perception.model_path,
+// Reads the bag (hw/recordings/bag_recording.hpp), runs detector + tracker through the one Runner
+// (core/runner) on every scan of scan_topic (model: perception.model_path,
 // or the shipped default for the scan's angular resolution) and, when truth_topic is set, scores
 // every scan by the protocol above. With odom_topic, the laser mount is options.laser_in_base or else
 // the /tf chain from the odometry child frame to the scan's frame_id (identity when they are one

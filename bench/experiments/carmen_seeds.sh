@@ -22,7 +22,7 @@ for gz in "$SHARED"/data/carmen/*-corrected.log.gz; do
   dir="$OUT/$log"
   mkdir -p "$dir"
   python3 "$SHARED/tools/carmen_degrade.py" "$gz" "$dir/degraded.log" --ref-out "$dir/reference.txt" > /dev/null 2> "$dir/degrade.json"
-  seq 1 "$SEEDS" | xargs -P "$JOBS" -I{} bash -c "'$MWF' slam '$dir/degraded.log' --slam '$SLAM' --config '$CONFIG' \
+  seq 1 "$SEEDS" | xargs -P "$JOBS" -I{} bash -c "'$MWF' slam '$dir/degraded.log' --slam '$SLAM' --slam-config '$CONFIG' \
     --resolution 0.05 --seed {} --out '$dir/s{}' > '$dir/s{}.log' 2>&1"
   python3 - "$dir" "$SEEDS" "$log" "$SHARED" <<'PY'
 import json, re, subprocess, sys

@@ -23,7 +23,9 @@ TEST(LegDetectorSim, DefaultModelFindsSimulatedLegs) {
   LegForest forest;
   forest.Load(DefaultModelPath(runs.front().front().scan.angle_increment));
   const DetectionCounts c = Evaluate(forest, samples, config.min_confidence);
-  const LegDetector detector(config);  // default model; simulated scans have consistent headers
+  PerceptionConfig with_model = config;
+  ChooseLegModel(with_model, runs.front().front().scan.angle_increment);
+  const LegDetector detector(with_model);  // the default model; simulated scans have consistent headers
   for (const auto& s : runs.front()) {
     for (const auto& d : detector.Detect(s.scan)) EXPECT_TRUE(d.position.allFinite());
   }

@@ -10,15 +10,10 @@
 #include "core/filter/people_filter.hpp"
 #include "core/follow/follower_config.hpp"
 #include "core/perception/perception_config.hpp"
+#include "core/runner/pipeline_config.hpp"
 #include "core/tracking/tracker_config.hpp"
 
 namespace mwf::run {
-
-bool FaultConfig::Active(const std::vector<Dropout>& d, double t) {
-  for (const Dropout& x : d)
-    if (t >= x.start_s && t < x.end_s) return true;
-  return false;
-}
 
 namespace {
 
@@ -49,7 +44,6 @@ bool HasLeader(const scenario::Scenario& s) {
 }
 
 void ResolveModules(ResolvedRun& r);
-void CheckOtherBackEnds(const ResolvedRun& r);
 
 }  // namespace
 
@@ -59,6 +53,11 @@ ResolvedRun ResolveRun(const RunOptions& options) {
   if (options.slam != "rbpf" && options.slam != "graph" && options.slam != "none")
     throw std::invalid_argument("--slam must be rbpf, graph or none, got '" + options.slam + "'");
   r.scenario = scenario::LoadScenario(options.scenario_path);
+  if (!options.config.empty())
+    for (config::Override& o : config::OverridesFromFile(options.config)) {
+      config::ApplyOverride(r.scenario.parameters, o, "parameters");
+      r.overrides.push_back(std::move(o));
+    }
   if (!options.slam_config.empty()) {
     if (options.slam == "none")
       throw std::invalid_argument("--slam-config needs a SLAM back end (--slam rbpf or graph)");
@@ -82,25 +81,10 @@ ResolvedRun ResolveRun(const RunOptions& options) {
   if (const std::unique_ptr<slam::Slam> slam = MakeRunSlam(r))
     eval::GeometryRasterExtent(r.scenario.geometry, slam->Map().resolution_m);
   if (!options.gt_map_yaml.empty()) exporter::LoadMap(options.gt_map_yaml);  // its errors now, not after the run
-  CheckOtherBackEnds(r);
   return r;
 }
 
 namespace {
-
-// The sections of the back ends not chosen are checked as well, so that a bad value there (from the
-// scenario or --set) is an error rather than kept silently in run.yaml.
-void CheckOtherBackEnds(const ResolvedRun& r) {
-  for (const char* name : {"rbpf", "graph"}) {
-    if (r.options.slam == name) continue;
-    const YAML::Node section = std::as_const(r.scenario.parameters)[name];
-    if (!section.IsDefined() || section.IsNull()) continue;
-    ResolvedRun other = r;
-    other.options.slam = name;
-    other.slam_parameters = YAML::Clone(section);
-    MakeRunSlam(other);
-  }
-}
 
 // The simulator's and robot modules' configurations from r.scenario.parameters.
 void ResolveModules(ResolvedRun& r) {
@@ -111,35 +95,23 @@ void ResolveModules(ResolvedRun& r) {
   config::MapReader params(r.scenario.parameters, file, "parameters");
   for (const char* k : sim::kSimParameterSections) params.Node(k, false);  // read by LoadSimConfig
 
-  config::MapReader perception = params.Child("perception");
-  r.pipeline.perception = perception::LoadPerceptionConfig(perception);
-  // The shipped leg model for the simulated scanner's resolution, unless one is given.
-  if (r.pipeline.perception.model_path.empty())
-    r.pipeline.perception.model_path = perception::DefaultModelPath(r.sim.laser.angle_increment_rad());
-  config::MapReader tracker = params.Child("tracker");
-  r.pipeline.tracker = tracking::LoadTrackerConfig(tracker);
-  // The tracker's q is defined per reference period; the laser's period is the scan rate.
-  config::MapReader filt = params.Child("filter");
-  r.pipeline.filter = filter::LoadFilterConfig(filt);
-  r.pipeline.filter_enabled = options.filter;
-  r.pipeline.laser_in_base = r.sim.laser.mount;
-
-  config::MapReader follow = params.Child("follow");
-  // The follower's safety footprint is the robot's.
-  r.follow.safety.footprint_front_m = r.scenario.robot.footprint.length_m / 2.0;
-  r.follow.safety.footprint_half_width_m = r.scenario.robot.footprint.width_m / 2.0;
-  follow::LoadFollowerConfig(follow, r.follow);
+  // The robot-side modules, as every command reads them; the follower's safety footprint is the
+  // robot's and the run's seed seeds rbpf (unless the parameters say otherwise).
+  runner::ModuleConfigs defaults;
+  defaults.follow.safety.footprint_front_m = r.scenario.robot.footprint.length_m / 2.0;
+  defaults.follow.safety.footprint_half_width_m = r.scenario.robot.footprint.width_m / 2.0;
+  defaults.slam.rbpf.seed = r.seed;
+  runner::ModuleConfigs m = runner::LoadPipelineConfig(params, sim::SimSourceInfo(r.scenario, r.sim), defaults);
+  m.pipeline.filter_enabled = options.filter;
+  r.pipeline = m.pipeline;
+  r.follow = m.follow;
+  r.slam = m.slam;
+  r.slam.backend = options.slam;
 
   config::MapReader faults = params.Child("faults");
   r.faults.scan_dropouts = LoadDropouts(faults, "scan_dropouts");
   r.faults.odom_dropouts = LoadDropouts(faults, "odom_dropouts");
   faults.Finish();
-
-  const YAML::Node rbpf = params.Node("rbpf", false);
-  const YAML::Node graph = params.Node("graph", false);
-  // (yaml-cpp: a missing key is a "zombie" node that cannot be assigned from.)
-  const YAML::Node& chosen = options.slam == "graph" ? graph : rbpf;
-  if (chosen.IsDefined()) r.slam_parameters = chosen;
   params.Finish();
 }
 
@@ -158,6 +130,7 @@ YAML::Node RunToYaml(const ResolvedRun& r) {
   y["duration_s"] = r.scenario.duration_s;
   y["simulator"] = sim::SimConfigToYaml(r.sim);
   y["parameters"] = r.scenario.parameters ? YAML::Clone(r.scenario.parameters) : YAML::Node(YAML::NodeType::Map);
+  if (!r.options.config.empty()) y["config"] = std::filesystem::absolute(r.options.config).string();
   if (!r.options.slam_config.empty()) y["slam_config"] = std::filesystem::absolute(r.options.slam_config).string();
   if (!r.options.set.empty()) {
     YAML::Node set(YAML::NodeType::Sequence);

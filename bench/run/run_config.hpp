@@ -12,7 +12,9 @@
 #include "core/config/yaml_override.hpp"
 #include "core/follow/follower.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "core/slam/factory/slam_factory.hpp"
 #include "sim/engine/sim_config.hpp"
+#include "sim/engine/sim_source.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace mwf::run {
@@ -36,20 +38,13 @@ struct RunOptions {
   // `mwf slam --config`, e.g. worlds/params/rbpf_clearpath.yaml), applied over the scenario's own
   // and under `set`.
   std::string slam_config;
+  // `--config FILE`: module sections (as in `parameters`), applied over the scenario's own, under
+  // slam_config and set.
+  std::string config;
 };
 
-// A time interval [start_s, end_s) during which a sensor delivers nothing (fault injection:
-// `parameters.faults.scan_dropouts: [[t0, t1], ...]`, likewise odom_dropouts).
-struct Dropout {
-  double start_s = 0.0;
-  double end_s = 0.0;
-};
-
-struct FaultConfig {
-  std::vector<Dropout> scan_dropouts;
-  std::vector<Dropout> odom_dropouts;
-  static bool Active(const std::vector<Dropout>& d, double t_s);
-};
+using sim::Dropout;
+using sim::FaultConfig;
 
 struct ResolvedRun {
   RunOptions options;
@@ -59,7 +54,7 @@ struct ResolvedRun {
   pipeline::PipelineConfig pipeline;
   follow::FollowerConfig follow;
   FaultConfig faults;
-  YAML::Node slam_parameters;  // the `rbpf:` or `graph:` mapping (may be null)
+  slam::SlamConfig slam;       // both back ends' configurations (options.slam chooses)
   // options.slam_config's values and options.set, parsed (already in scenario.parameters)
   std::vector<config::Override> overrides;
   bool follow_enabled = false;

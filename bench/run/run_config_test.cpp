@@ -34,7 +34,7 @@ TEST(RunConfig, SetOverridesModuleParameters) {
   EXPECT_NE(base.pipeline.filter.zeta_m, 0.45);
   EXPECT_EQ(r.pipeline.perception.cluster_distance_m, 0.1);
   EXPECT_EQ(r.sim.laser.noise_near_bound_m, 0.02);
-  EXPECT_EQ(r.slam_parameters["particles"].as<int>(), 12);
+  EXPECT_EQ(r.slam.rbpf.particles, 12);
   // Untouched modules keep the scenario's values.
   EXPECT_EQ(r.pipeline.tracker.delta_m, base.pipeline.tracker.delta_m);
   const YAML::Node y = RunToYaml(r);
@@ -77,16 +77,16 @@ TEST(RunConfig, SlamConfigFileGoesOverTheScenarioAndUnderSet) {
   RunOptions o = Options({"rbpf.particles=12"});
   o.slam_config = WriteFile("rbpf.yaml", "particles: 10\nlinear_update_m: 0.1\nmatcher: {sigma: 0.08}\n");
   const ResolvedRun r = ResolveRun(o);
-  EXPECT_EQ(r.slam_parameters["particles"].as<int>(), 12);  // --set wins
-  EXPECT_EQ(r.slam_parameters["linear_update_m"].as<double>(), 0.1);
-  EXPECT_EQ(r.slam_parameters["matcher"]["sigma"].as<double>(), 0.08);
+  EXPECT_EQ(r.slam.rbpf.particles, 12);  // --set wins
+  EXPECT_EQ(r.slam.rbpf.linear_update_m, 0.1);
+  EXPECT_EQ(r.slam.rbpf.matcher.sigma, 0.08);
   const YAML::Node y = RunToYaml(r);
   EXPECT_EQ(y["slam_config"].as<std::string>(), std::filesystem::absolute(o.slam_config).string());
   EXPECT_EQ(y["parameters"]["rbpf"]["linear_update_m"].as<double>(), 0.1);
   // For the graph back end the same file's keys go below parameters.graph.
   RunOptions g = Options({}, "graph");
   g.slam_config = WriteFile("graph.yaml", "submaps: {num_range_data: 35}\n");
-  EXPECT_EQ(ResolveRun(g).slam_parameters["submaps"]["num_range_data"].as<int>(), 35);
+  EXPECT_EQ(ResolveRun(g).slam.graph.submaps.num_range_data, 35);
 }
 
 TEST(RunConfig, SlamConfigErrorsNameTheFilePosition) {

@@ -1,6 +1,7 @@
-// One simulated mapping-while-following run (paper Fig. 2 in closed loop): the simulator feeds the
-// core pipeline (detector → tracker → people filter → SLAM); the follower (or, in the no-people
-// ground-truth runs, the scripted driver) commands the robot; ground truth goes to the metrics only.
+// One simulated mapping-while-following run (paper Fig. 2 in closed loop): the simulator source
+// (sim/engine/sim_source.hpp) drives the one Runner (core/runner) — detector → tracker → people
+// filter → SLAM, and the follower (or, in the no-people ground-truth runs, the scripted driver) —
+// with the run's metrics as a sink; ground truth goes to the metrics only.
 #pragma once
 
 #include <functional>
@@ -11,16 +12,16 @@
 #include "bench/run/run_config.hpp"
 #include "bench/run/run_metrics.hpp"
 #include "bench/run/timed_slam.hpp"
+#include "core/runner/sink.hpp"
 #include "core/slam/slam.hpp"
-#include "core/types/occupancy_grid.hpp"
 
 namespace mwf::run {
 
-// Optional consumers of a run: simulator observers (bag, paths) added after the closed loop, and
-// a hook that sees what the pipeline made of each scan (e.g. to record /scan_filtered, /people).
+// Optional consumers of a run: simulator observers (bag, paths) that see every simulated event, and
+// sinks that see what the pipeline made of each scan (e.g. to record /scan_filtered, /people).
 struct RunHooks {
   std::vector<sim::SimObserver*> observers;
-  std::function<void(const sim::ScanFrame&, const pipeline::ScanResult&)> on_scan;
+  std::vector<runner::Sink*> sinks;
 };
 
 struct RunResult {

@@ -10,7 +10,11 @@ LegDetector::LegDetector(const PerceptionConfig& config, LegForest forest)
     : config_(config), forest_(std::move(forest)) {}
 
 LegDetector::LegDetector(const PerceptionConfig& config) : config_(config) {
-  forest_.Load(config.model_path.empty() ? DefaultModelPath() : config.model_path);
+  if (config.model_path.empty())
+    throw std::invalid_argument(
+        "leg detector: perception.model_path is empty; choose the model for the scanner with "
+        "perception::ChooseLegModel (the shipped model for its angular resolution)");
+  forest_.Load(config.model_path);
 }
 
 std::vector<ClassifiedCluster> LegDetector::Classify(const LaserScan& scan) const {

@@ -30,8 +30,8 @@ class LegDetector {
  public:
   // Uses a ready forest (no file access).
   LegDetector(const PerceptionConfig& config, LegForest forest);
-  // Loads the forest from config.model_path (or DefaultModelPath() when empty); throws
-  // std::runtime_error naming the file when it is missing or corrupt.
+  // Loads the forest from config.model_path; throws std::invalid_argument when it is empty (resolve it
+  // with ChooseLegModel first) and std::runtime_error naming the file when it is missing or corrupt.
   explicit LegDetector(const PerceptionConfig& config);
 
   // Every cluster of `scan` (beam order) with its confidence: the tracker uses the non-leg ones for

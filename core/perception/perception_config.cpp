@@ -43,4 +43,9 @@ std::string DefaultModelPath(double angle_increment_rad) {
   return ModelDirectory() + "/legs_combined.yml.gz";
 }
 
+void ChooseLegModel(PerceptionConfig& config, double angle_increment_rad) {
+  if (!config.model_path.empty()) return;
+  config.model_path = angle_increment_rad != 0.0 ? DefaultModelPath(angle_increment_rad) : DefaultModelPath();
+}
+
 }  // namespace mwf::perception

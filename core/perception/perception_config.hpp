@@ -15,8 +15,8 @@ struct PerceptionConfig {
   double cluster_distance_m = 0.13;  // α: consecutive valid points closer than this join a cluster (m)
   int min_cluster_points = 3;        // β: clusters with fewer points are dropped
   double min_confidence = 0.3;       // γ: clusters whose forest vote fraction is ≥ this are legs
-  // Forest model file; "" = the shipped default for the UTM-30LX at 0.25° (DefaultModelPath()).
-  // Use DefaultModelPath(scan.angle_increment) for other scanners.
+  // Forest model file; "" = the shipped model for the scanner's resolution, chosen by ChooseLegModel
+  // when the run's scanner is known (every command does it; LegDetector needs a path).
   std::string model_path;
   double min_cluster_range_m = 0.0;   // clusters whose centre is nearer than this are not classified (m)
   double max_cluster_range_m = 10.0;  // ... or farther than this (m); leg_tracker's max_detect_distance
@@ -40,5 +40,8 @@ std::string ModelDirectory();
 // legs_combined); models/legs_combined.yml.gz (simulated UTM-30LX + real scans) at every other
 // resolution, which at the tracker's defaults also finds people at 0.5 and 1°/beam (models/README.md).
 std::string DefaultModelPath(double angle_increment_rad = 0.25 * 3.14159265358979323846 / 180.0);
+// The one leg-model choice: config.model_path when given, else DefaultModelPath(angle_increment_rad)
+// (angle_increment_rad 0 = not known: the UTM-30LX's 0.25°).
+void ChooseLegModel(PerceptionConfig& config, double angle_increment_rad);
 
 }  // namespace mwf::perception

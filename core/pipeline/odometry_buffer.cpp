@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/types/odometry_interpolation.hpp"
+
 namespace mwf::pipeline {
 
 bool OdometryBuffer::Add(const Odometry& o) {
@@ -35,11 +37,9 @@ std::optional<Odometry> OdometryBuffer::At(double t) const {
   while (hi > 0 && q_[hi - 1].stamp_s > t) --hi;
   const Odometry& a = q_[hi - 1];
   const Odometry& b = q_[hi];
-  const double u = (t - a.stamp_s) / (b.stamp_s - a.stamp_s);
-  const Pose2 d = Between(a.pose, b.pose);
   Odometry o = a;
   o.stamp_s = t;
-  o.pose = a.pose * Pose2{u * d.x, u * d.y, u * d.theta};
+  o.pose = InterpolatePose(a, b, t);
   o.twist = b.twist;
   return o;
 }

@@ -1,5 +1,8 @@
 #include "core/pipeline/pipeline.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 #include "core/tracking/detector_input.hpp"
 
 namespace mwf::pipeline {
@@ -11,9 +14,32 @@ Pipeline::Pipeline(const PipelineConfig& config, perception::LegDetector detecto
       slam_(std::move(slam)),
       odom_(2.0, config.max_odom_extrapolation_s) {}
 
-ScanResult Pipeline::AddScan(const LaserScan& scan) {
+Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<slam::Slam> slam)
+    : config_(config), tracker_(config.tracker), slam_(std::move(slam)), odom_(2.0, config.max_odom_extrapolation_s) {
+  if (config.track_people)
+    throw std::invalid_argument("pipeline: tracking people needs a leg detector (or set track_people = false)");
+}
+
+namespace {
+bool FinitePose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+}  // namespace
+
+ScanResult Pipeline::AddScan(const LaserScan& scan, const Odometry* odom_at_scan) {
   ScanResult r;
   ++stats_.scans;
+  if (!detector_) {  // SLAM only: the back end gets the scan and odometry as they are
+    const std::optional<Odometry> odom = odom_at_scan ? std::optional<Odometry>(*odom_at_scan) : odom_.At(scan.stamp_s);
+    if (!odom) {
+      ++stats_.skipped_no_odometry;
+      r.skip_reason = "no odometry at the scan's stamp";
+      return r;
+    }
+    r.used = true;
+    r.odom = *odom;
+    r.scan_in_odom = odom->pose * config_.laser_in_base;
+    if (slam_) slam_->AddScan(scan, *odom);
+    return r;
+  }
   if (CheckScanConsistency(scan)) {
     ++stats_.skipped_inconsistent;
     r.skip_reason = "inconsistent scan header";
@@ -24,7 +50,9 @@ ScanResult Pipeline::AddScan(const LaserScan& scan) {
     r.skip_reason = "scan stamp not after the previous one";
     return r;
   }
-  const std::optional<Odometry> odom = odom_.At(scan.stamp_s);
+  const std::optional<Odometry> odom =
+      odom_at_scan ? (FinitePose(odom_at_scan->pose) ? std::optional<Odometry>(*odom_at_scan) : std::nullopt)
+                   : odom_.At(scan.stamp_s);
   if (!odom) {
     ++stats_.skipped_no_odometry;
     r.skip_reason = "no odometry at the scan's stamp";
@@ -36,7 +64,7 @@ ScanResult Pipeline::AddScan(const LaserScan& scan) {
   r.scan_in_odom = odom->pose * config_.laser_in_base;
 
   // Perception (II-A): clusters with forest confidences; legs are those at or above γ.
-  r.clusters = detector_.Classify(scan);
+  r.clusters = detector_->Classify(scan);
   // Tracking (II-A) in the odometry frame: legs drive the filters, non-leg points the free-space grid.
   tracker_.Update(tracking::MakeTrackerInput(scan, r.clusters, r.scan_in_odom));
   r.people = tracker_.People();

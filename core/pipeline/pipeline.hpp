@@ -19,6 +19,9 @@ struct PipelineConfig {
   perception::PerceptionConfig perception;
   tracking::TrackerConfig tracker;
   filter::FilterConfig filter;
+  // false: SLAM only — no detection, tracking or filtering; every scan goes to the back end with its
+  // odometry as given (a NaN pose = missing, which the back ends recover from), as a plain SLAM run.
+  bool track_people = true;
   bool filter_enabled = true;  // false: SLAM gets the raw scan (the paper's "without filtering")
   Pose2 laser_in_base;         // mounting pose of the scanner on the base
   double max_odom_extrapolation_s = 0.1;  // a scan whose odometry is older than this is skipped
@@ -48,12 +51,16 @@ class Pipeline {
  public:
   // `slam` may be null (tracking and filtering only, e.g. `mwf track`).
   Pipeline(const PipelineConfig& config, perception::LegDetector detector, std::unique_ptr<slam::Slam> slam);
+  // SLAM only (config.track_people must be false; throws std::invalid_argument otherwise).
+  Pipeline(const PipelineConfig& config, std::unique_ptr<slam::Slam> slam);
 
   // Odometry of the base (any rate); out-of-order messages are dropped.
   void AddOdometry(const Odometry& odom) { odom_.Add(odom); }
   // Runs one scan through detection, tracking, filtering and SLAM. A scan that cannot be used is
-  // skipped and counted, never half-processed.
-  ScanResult AddScan(const LaserScan& scan);
+  // skipped and counted, never half-processed. `odom_at_scan`: the base's odometry at the scan's
+  // stamp as its source states it (used as given; a NaN pose = missing: skipped); null = interpolated
+  // from the odometry messages (AddOdometry).
+  ScanResult AddScan(const LaserScan& scan, const Odometry* odom_at_scan = nullptr);
 
   // Where a standing person is expected (the follower's lost target), or nullopt; used from the
   // next scan on (tracking::Tracker::SetExpectedPerson).
@@ -67,7 +74,7 @@ class Pipeline {
 
  private:
   PipelineConfig config_;
-  perception::LegDetector detector_;
+  std::optional<perception::LegDetector> detector_;  // unset: SLAM only
   tracking::Tracker tracker_;
   std::unique_ptr<slam::Slam> slam_;
   OdometryBuffer odom_;

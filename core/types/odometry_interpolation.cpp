@@ -6,6 +6,12 @@
 
 namespace mwf {
 
+Pose2 InterpolatePose(const Odometry& a, const Odometry& b, double t) {
+  const double f = (t - a.stamp_s) / (b.stamp_s - a.stamp_s);
+  const Pose2 d = Between(a.pose, b.pose);
+  return a.pose * Pose2{f * d.x, f * d.y, f * d.theta};
+}
+
 Odometry InterpolateOdometry(const std::vector<Odometry>& odom, double t, double max_gap_s) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Odometry out{t, Pose2{nan, nan, nan}, {}};
@@ -18,9 +24,7 @@ Odometry InterpolateOdometry(const std::vector<Odometry>& odom, double t, double
   const Odometry& a = *(hi - 1);
   const Odometry& b = *hi;
   if (b.stamp_s - a.stamp_s > max_gap_s) return out;  // a gap in odometry: missing
-  const double f = (t - a.stamp_s) / (b.stamp_s - a.stamp_s);
-  const Pose2 d = Between(a.pose, b.pose);
-  out.pose = a.pose * Pose2{f * d.x, f * d.y, f * d.theta};
+  out.pose = InterpolatePose(a, b, t);
   return out;
 }
 

@@ -7,6 +7,12 @@
 
 namespace mwf {
 
+// The one interpolation formula of the project: the pose at time t between odometry a and b
+// (a.stamp_s < b.stamp_s): a's pose composed with the fraction (t - a) / (b - a) of the relative
+// motion from a to b (position along it, heading by its turn). Used by InterpolateOdometry (a whole
+// recording) and pipeline::OdometryBuffer (a stream).
+Pose2 InterpolatePose(const Odometry& a, const Odometry& b, double t);
+
 // Odometry at time t (stamp_s = t, twist zero) from `odom`, sorted by stamp: linear interpolation
 // between the bracketing messages (position along their relative motion, heading by its turn). The
 // pose is NaN ("missing", which the SLAM back ends recover from) when t lies after the last message,

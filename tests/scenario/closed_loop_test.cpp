@@ -101,11 +101,17 @@ void ForSeeds(const std::string& scenario, const std::vector<std::uint64_t>& see
 // True robot positions (world frame) at the scans nearest to the given times.
 std::vector<Eigen::Vector2d> RobotAt(const ResolvedRun& run, const std::vector<double>& times_s, RunResult* out) {
   std::vector<Eigen::Vector2d> at(times_s.size(), Eigen::Vector2d::Constant(NAN));
+  struct Truth : sim::SimObserver {
+    const std::vector<double>& times_s;
+    std::vector<Eigen::Vector2d>& at;
+    Truth(const std::vector<double>& t, std::vector<Eigen::Vector2d>& a) : times_s(t), at(a) {}
+    void OnScan(const sim::ScanFrame& f) override {
+      for (std::size_t i = 0; i < times_s.size(); ++i)
+        if (std::abs(f.truth.stamp_s - times_s[i]) < 0.0125) at[i] = f.truth.robot_pose.Translation();
+    }
+  } truth(times_s, at);
   RunHooks hooks;
-  hooks.on_scan = [&](const sim::ScanFrame& f, const pipeline::ScanResult&) {
-    for (std::size_t i = 0; i < times_s.size(); ++i)
-      if (std::abs(f.truth.stamp_s - times_s[i]) < 0.0125) at[i] = f.truth.robot_pose.Translation();
-  };
+  hooks.observers.push_back(&truth);
   *out = RunScenario(run, hooks, Clock);
   return at;
 }

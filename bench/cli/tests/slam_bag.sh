@@ -11,22 +11,22 @@ mkdir -p "$work"
 if out=$("$mwf" slam "$bag" --out "$work/no_odom" 2>&1); then
   echo "FAIL: a bag without odometry ran: $out"; exit 1
 fi
-echo "$out" | grep -q "no odometry topic '/odom' (the bag has: /scan)" || { echo "FAIL: unclear error: $out"; exit 1; }
+echo "$out" | grep -q "no topic '/odom' for the odometry (the bag has: /scan)" || { echo "FAIL: unclear error: $out"; exit 1; }
 printf 'temporal_update_s: 0.5\ngrid: {resolution_m: 0.05}\n' > "$work/stationary.yaml"
-out=$("$mwf" slam "$bag" --stationary --filter on --config "$work/stationary.yaml" --out "$work/stationary" 2>&1) ||
+out=$("$mwf" slam "$bag" --stationary --filter on --slam-config "$work/stationary.yaml" --out "$work/stationary" 2>&1) ||
   { echo "FAIL: --stationary run: $out"; exit 1; }
 echo "$out"
 grep -q '"processed_scans": 211' "$work/stationary/metrics.json" || { echo "FAIL: expected 211 processed scans"; exit 1; }
 grep -q '"people_started": [1-9]' "$work/stationary/metrics.json" || { echo "FAIL: no person tracked"; exit 1; }
 [ -s "$work/stationary/map.pgm" ] || { echo "FAIL: no map written"; exit 1; }
 # --set: a bad value or a section the run does not have stops before the bag is read, naming the
-# argument; over --config, a wider ζ removes more beams than the default 0.35 m.
-out=$("$mwf" slam "$bag" --stationary --filter on --config "$work/stationary.yaml" --set filter.zeta_m=wide --out "$work/bad" 2>&1) &&
+# argument; over --slam-config, a wider ζ removes more beams than the default 0.35 m.
+out=$("$mwf" slam "$bag" --stationary --filter on --slam-config "$work/stationary.yaml" --set filter.zeta_m=wide --out "$work/bad" 2>&1) &&
   { echo "FAIL: --set filter.zeta_m=wide ran"; exit 1; }
-echo "$out" | grep -q "set filter.zeta_m=wide: key 'filter.zeta_m': expected a number, got 'wide'" || { echo "FAIL: unclear error: $out"; exit 1; }
+echo "$out" | grep -q "set filter.zeta_m=wide: key 'parameters.filter.zeta_m': expected a number, got 'wide'" || { echo "FAIL: unclear error: $out"; exit 1; }
 out=$("$mwf" slam "$bag" --stationary --set filter.zeta_m=0.5 --out "$work/bad" 2>&1) && { echo "FAIL: --set filter.* without --filter on ran"; exit 1; }
 echo "$out" | grep -q "the people tracker and filter are off; add --filter on" || { echo "FAIL: unclear error: $out"; exit 1; }
-out=$("$mwf" slam "$bag" --stationary --filter on --config "$work/stationary.yaml" --set filter.zeta_m=0.5 --set rbpf.particles=20 \
+out=$("$mwf" slam "$bag" --stationary --filter on --slam-config "$work/stationary.yaml" --set filter.zeta_m=0.5 --set rbpf.particles=20 \
       --out "$work/wide" 2>&1) || { echo "FAIL: --set run: $out"; exit 1; }
 removed() { grep -o '"beams_removed": [0-9]*' "$1/metrics.json" | grep -o '[0-9]*$'; }
 [ "$(removed "$work/wide")" -gt "$(removed "$work/stationary")" ] ||

@@ -1,0 +1,26 @@
+#include "core/runner/pipeline_config.hpp"
+
+#include "core/filter/people_filter.hpp"
+#include "core/follow/follower_config.hpp"
+#include "core/perception/perception_config.hpp"
+#include "core/tracking/tracker_config.hpp"
+
+namespace mwf::runner {
+
+ModuleConfigs LoadPipelineConfig(config::MapReader& params, const SourceInfo& sensor, ModuleConfigs c,
+                                 const std::optional<Pose2>& laser_in_base) {
+  config::MapReader perception = params.Child("perception");
+  c.pipeline.perception = perception::LoadPerceptionConfig(perception);
+  if (sensor.angle_increment_rad != 0.0) perception::ChooseLegModel(c.pipeline.perception, sensor.angle_increment_rad);
+  config::MapReader tracker = params.Child("tracker");
+  c.pipeline.tracker = tracking::LoadTrackerConfig(tracker);
+  config::MapReader filt = params.Child("filter");
+  c.pipeline.filter = filter::LoadFilterConfig(filt);
+  c.pipeline.laser_in_base = laser_in_base.value_or(sensor.laser_in_base);
+  config::MapReader follow = params.Child("follow");
+  follow::LoadFollowerConfig(follow, c.follow);
+  slam::LoadSlamSections(params, c.slam);
+  return c;
+}
+
+}  // namespace mwf::runner

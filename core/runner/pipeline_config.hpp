@@ -1,0 +1,37 @@
+// The one loader of the robot-side modules' configuration, shared by every command (`mwf run` reads
+// it from a scenario's `parameters:`, `mwf slam`, `mwf track` and `mwf eval-tracking` from
+// `--config FILE` and `--set SECTION.KEY=VALUE`): sections perception, tracker, filter, follow, rbpf,
+// graph (worlds/params/defaults.yaml lists every key with its default), plus what the source states
+// about its scanner (the leg model for its resolution, its mounting pose).
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "core/config/yaml_reader.hpp"
+#include "core/follow/follower.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "core/runner/source.hpp"
+#include "core/slam/factory/slam_factory.hpp"
+
+namespace mwf::runner {
+
+struct ModuleConfigs {
+  pipeline::PipelineConfig pipeline;
+  slam::SlamConfig slam;
+  follow::FollowerConfig follow;
+};
+
+// The section names LoadPipelineConfig reads.
+inline constexpr std::array<const char*, 6> kModuleSections = {"perception", "tracker", "filter",
+                                                                "follow",     "rbpf",    "graph"};
+
+// Reads the module sections of `params` over `defaults` (e.g. the follower's footprint of the robot,
+// the run's seed in slam.rbpf.seed) — the caller reads any other section and calls params.Finish().
+// The leg model is chosen for `sensor.angle_increment_rad` unless perception.model_path is given
+// (perception::ChooseLegModel; an unknown resolution, 0, leaves it to the caller); the mount is `laser_in_base` when given (a command line override),
+// else sensor.laser_in_base. Throws config::ConfigError naming file:line:key (or the --set argument).
+ModuleConfigs LoadPipelineConfig(config::MapReader& params, const SourceInfo& sensor, ModuleConfigs defaults = {},
+                                 const std::optional<Pose2>& laser_in_base = std::nullopt);
+
+}  // namespace mwf::runner

@@ -169,6 +169,16 @@ TrajectoryError ComputeTrajectoryError(const std::vector<StampedPose>& ref, cons
   return out;
 }
 
+double AlignedAteRmse(const std::vector<Pose2>& ref, const std::vector<Pose2>& est) {
+  std::vector<StampedPose> r, e;
+  for (const Pose2& p : ref) r.push_back({0.0, p});
+  for (const Pose2& p : est) e.push_back({0.0, p});
+  TrajectoryErrorConfig config;
+  config.association = TrajectoryErrorConfig::Association::kIndex;
+  config.rpe_delta_m = 0.0;
+  return ComputeTrajectoryError(r, e, config).ate_rmse_m;
+}
+
 std::string TrajectoryErrorToJson(const TrajectoryError& t) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,

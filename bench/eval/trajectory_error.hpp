@@ -45,6 +45,10 @@ Pose2 AlignSe2(const std::vector<Eigen::Vector2d>& ref, const std::vector<Eigen:
 // association gets unequal lengths).
 TrajectoryError ComputeTrajectoryError(const std::vector<StampedPose>& ref, const std::vector<StampedPose>& est,
                                        const TrajectoryErrorConfig& config = {});
+// ATE RMSE (m) of an unstamped estimate: pose i of `est` against pose i of `ref` (index association,
+// ComputeTrajectoryError's ate_rmse_m with rigid alignment). Throws std::invalid_argument when the
+// lengths differ or fewer than 2 poses are given.
+double AlignedAteRmse(const std::vector<Pose2>& ref, const std::vector<Pose2>& est);
 // One JSON object (no trailing newline) with ate.py's key names.
 std::string TrajectoryErrorToJson(const TrajectoryError& e);
 

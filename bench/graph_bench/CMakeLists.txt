@@ -1,7 +1,5 @@
-# Graph SLAM tools: a CARMEN-log runner for the real-data protocol and Google Benchmarks.
-add_executable(graph_carmen graph_carmen.cpp)
-target_link_libraries(graph_carmen PRIVATE mwf_slam_graph)
-mwf_warnings(graph_carmen)
+# Graph SLAM Google Benchmarks. CARMEN logs run through `mwf slam LOG --slam graph --config
+# bench/graph_bench/carmen.yaml` (trajectory.txt for shared/tools/ate.py, map.pgm, metrics.json).
 if(TARGET benchmark::benchmark)
   add_executable(graph_bench graph_bench.cpp)
   target_link_libraries(graph_bench PRIVATE mwf_slam_graph benchmark::benchmark)

@@ -1,7 +1,8 @@
 # Graph SLAM settings for the thinned CARMEN logs of shared/data (scans 0.5-1 m and seconds apart,
 # 180-360 beams): 5 cm grids as the peers, every scan inserted, loosened scan-matcher priors (the
 # odometry is poor), wider real-time window, and loop closures weighted strongly (σ 2 mm / 1 mrad
-# inside the Huber loss). Measured with shared/tools/ate.py (seed-1 degraded logs):
+# inside the Huber loss). Use: mwf slam LOG --slam graph --config bench/graph_bench/carmen.yaml.
+# Measured with shared/tools/ate.py (seed-1 degraded logs):
 #   intel 0.408 m, aces 0.579 m, freiburg-101 0.066 m.
 map_resolution_m: 0.05
 motion_filter:

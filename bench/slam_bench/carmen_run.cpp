@@ -1,14 +1,13 @@
 #include "bench/slam_bench/carmen_run.hpp"
 
-#include <Eigen/Core>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <cmath>
 #include <stdexcept>
 
+#include "bench/eval/trajectory_error.hpp"
 #include "core/slam/rbpf/rbpf_slam.hpp"
 #include "hw/carmen/carmen_log.hpp"
 
@@ -48,29 +47,6 @@ DegradedLog LoadDegraded(const std::string& degraded_log, const std::string& ref
   return out;
 }
 
-double AlignedAte(const std::vector<Pose2>& ref, const std::vector<Pose2>& est) {
-  if (ref.size() != est.size() || ref.empty()) throw std::invalid_argument("AlignedAte: sizes differ or empty");
-  const double n = static_cast<double>(ref.size());
-  Eigen::Vector2d mr = Eigen::Vector2d::Zero(), me = Eigen::Vector2d::Zero();
-  for (std::size_t i = 0; i < ref.size(); ++i) mr += ref[i].Translation(), me += est[i].Translation();
-  mr /= n;
-  me /= n;
-  double sxx = 0, sxy = 0;  // Σ e'·r' and Σ e'×r' of centred points
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    const Eigen::Vector2d r = ref[i].Translation() - mr, e = est[i].Translation() - me;
-    sxx += e.dot(r);
-    sxy += e.x() * r.y() - e.y() * r.x();
-  }
-  const double th = std::atan2(sxy, sxx), c = std::cos(th), s = std::sin(th);
-  double sq = 0;
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    const Eigen::Vector2d e = est[i].Translation() - me;
-    const Eigen::Vector2d a(c * e.x() - s * e.y() + mr.x(), s * e.x() + c * e.y() + mr.y());
-    sq += (a - ref[i].Translation()).squaredNorm();
-  }
-  return std::sqrt(sq / n);
-}
-
 RunResult RunRbpf(const DegradedLog& log, const rbpf::RbpfConfig& config) {
   rbpf::RbpfSlam slam(config);
   const auto t0 = std::chrono::steady_clock::now();
@@ -81,8 +57,8 @@ RunResult RunRbpf(const DegradedLog& log, const rbpf::RbpfConfig& config) {
   for (const StampedPose& p : slam.Trajectory()) r.estimate.push_back(p.pose);
   r.processed = slam.counters().processed;
   if (r.estimate.size() != log.reference.size()) throw std::runtime_error("RunRbpf: scans were skipped");
-  r.ate_m = AlignedAte(log.reference, r.estimate);
-  r.odometry_ate_m = AlignedAte(log.reference, log.odometry);
+  r.ate_m = eval::AlignedAteRmse(log.reference, r.estimate);
+  r.odometry_ate_m = eval::AlignedAteRmse(log.reference, log.odometry);
   return r;
 }
 

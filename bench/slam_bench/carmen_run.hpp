@@ -28,10 +28,6 @@ bool DegradeWithSharedTool(const std::string& shared_dir, const std::string& cor
 // std::runtime_error when they disagree in length.
 DegradedLog LoadDegraded(const std::string& degraded_log, const std::string& reference, std::size_t max_scans = 0);
 
-// Root-mean-square position error of `est` against `ref` (same length) after the least-squares
-// rigid alignment of est onto ref.
-double AlignedAte(const std::vector<Pose2>& ref, const std::vector<Pose2>& est);
-
 struct RunResult {
   std::vector<Pose2> estimate;
   double ate_m = 0.0;

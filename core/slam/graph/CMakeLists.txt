@@ -7,6 +7,6 @@ mwf_library(mwf_slam_graph
 mwf_test(mwf_slam_graph_test LABEL unit
   SOURCES range_data_test.cpp submap_test.cpp scan_matching_test.cpp branch_and_bound_test.cpp
           pose_graph_optimizer_test.cpp graph_slam_config_test.cpp graph_slam_test.cpp
-  LIBS mwf_slam_graph)
-mwf_test(mwf_slam_graph_data_test LABEL data SOURCES graph_slam_data_test.cpp LIBS mwf_slam_graph ZLIB::ZLIB)
+  LIBS mwf_slam_graph mwf_eval)
+mwf_test(mwf_slam_graph_data_test LABEL data SOURCES graph_slam_data_test.cpp LIBS mwf_slam_graph mwf_carmen mwf_eval)
 mwf_cli_link(mwf_slam_graph)

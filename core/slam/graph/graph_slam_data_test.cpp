@@ -1,34 +1,22 @@
 // Real-data test: graph SLAM on the first part of the Intel Research Lab CARMEN log with seeded
 // odometry drift (the protocol of shared/data/README.md, reimplemented here with mwf::Rng).
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <filesystem>
 #include <iostream>
 
+#include "bench/eval/trajectory_error.hpp"
 #include "core/slam/graph/graph_slam.hpp"
-#include "core/slam/graph/testing/ate.hpp"
-#include "core/slam/graph/testing/carmen_text.hpp"
 #include "core/types/rng.hpp"
+#include "hw/carmen/carmen_log.hpp"
 
 namespace mwf::slam::graph {
 namespace {
 
-std::string ReadGzip(const std::string& path) {
-  gzFile f = gzopen(path.c_str(), "rb");
-  std::string out;
-  if (f == nullptr) return out;
-  char buf[1 << 16];
-  int n = 0;
-  while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  gzclose(f);
-  return out;
-}
-
 TEST(GraphSlamData, IntelFirstScansAteBound) {
   const std::string path = MWF_SHARED_DIR "/data/carmen/intel-corrected.log.gz";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "../shared/data absent: " << path;
-  std::vector<testing::CarmenScan> scans = testing::ParseCarmenText(ReadGzip(path), 50.0);
+  std::vector<carmen::LaserRecord> scans = carmen::ReadCarmenLog(path).lasers;
   constexpr std::size_t kScans = 250;
   ASSERT_GT(scans.size(), kScans);
   scans.resize(kScans);
@@ -66,7 +54,7 @@ TEST(GraphSlamData, IntelFirstScansAteBound) {
   slam.Finish();
   for (const StampedPose& p : slam.Trajectory()) est.push_back(p.pose);
   ASSERT_EQ(est.size(), ref.size());
-  const double odom_ate = testing::AlignedAte(ref, odom), slam_ate = testing::AlignedAte(ref, est);
+  const double odom_ate = eval::AlignedAteRmse(ref, odom), slam_ate = eval::AlignedAteRmse(ref, est);
   std::cout << "intel first " << kScans << " scans: odometry ATE " << odom_ate << " m, graph SLAM ATE " << slam_ate << " m\n";
   // Measured 0.714 m (odometry 2.110 m) when written; the bound leaves room for platform noise.
   EXPECT_LT(slam_ate, 1.0);

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "core/slam/graph/testing/ate.hpp"
+#include "bench/eval/trajectory_error.hpp"
 #include "core/slam/graph/testing/ray_caster.hpp"
 #include "core/types/rng.hpp"
 
@@ -100,8 +100,8 @@ double Stat(const SlamStats& s, const std::string& name) {
 TEST(GraphSlam, RingWorldLoopCloses) {
   const RunResult r = RunSlam(RingWorld(), RingPath(1.25), TestConfig(), 0.02, 1);
   ASSERT_EQ(r.estimate.size(), r.truth.size());
-  const double odom_ate = testing::AlignedAte(r.truth, r.odom);
-  const double slam_ate = testing::AlignedAte(r.truth, r.estimate);
+  const double odom_ate = eval::AlignedAteRmse(r.truth, r.odom);
+  const double slam_ate = eval::AlignedAteRmse(r.truth, r.estimate);
   RecordProperty("odom_ate_m", std::to_string(odom_ate));
   RecordProperty("slam_ate_m", std::to_string(slam_ate));
   std::cout << "ring world: odometry ATE " << odom_ate << " m, graph SLAM ATE " << slam_ate << " m, loop closures "

@@ -35,13 +35,26 @@ MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {
   return out;
 }
 
+namespace {
+
+// Beams per block of ScoreInOrder (ScoreAbove, Score) and Likelihood: a block's beams are placed,
+// then searched, then summed (and ScoreInOrder tests its bound once per block).
+constexpr std::size_t kBlock = 16;
+// The nearest-cell search's kernel: kKernelFromConfig takes kernel_size and free_check from the
+// config; kKernelDefault is GMapping's (kernel_size 1, free check on) with its constants compiled
+// in. Both give the same values bit for bit; the loops below take the second when the config is
+// GMapping's.
+constexpr int kKernelFromConfig = -1;
+constexpr int kKernelDefault = 1;
+bool IsDefaultKernel(const MatcherConfig& config) { return config.kernel_size == kKernelDefault && config.free_check; }
+
 // A block's beams placed at a pose: end points (map frame) and the cells of the end point and of
 // the point one cell back towards the sensor, as arrays. One loop (Place) fills them before the
 // block's nearest-cell searches, so the loads of all its beams issue together and the searches
 // start from values already there (corridor_2_people, one core: 47.1–47.9 → 38.5–39.1 ms per
 // update, 2026-12-22).
 template <std::size_t N>
-struct ScanMatcher::PlacedBeams {
+struct PlacedBeams {
   std::array<double, N> hx, hy;
   std::array<int, N> cx, cy, fx, fy;
   // Places beams index[0], …, index[m − 1] by `to_map` (a laser pose's Mapping()); m ≤ N. A beam's
@@ -78,17 +91,18 @@ struct ScanMatcher::PlacedBeams {
   }
 };
 
+// Squared distance (m²) from the end point `hit` (map frame) in cell c to the nearest valid
+// occupied cell's hit mean, or < 0; f is the cell one cell back from `hit` towards the sensor.
 template <int kKernel>
-[[gnu::always_inline]] inline double ScanMatcher::NearestSquared(const grid::LogOddsGrid& map, double hit_x,
-                                                                 double hit_y, int c_x, int c_y, int f_x,
-                                                                 int f_y) const {
+[[gnu::always_inline]] inline double NearestSquared(const MatcherConfig& config, const grid::LogOddsGrid& map,
+                                                    double hit_x, double hit_y, int c_x, int c_y, int f_x, int f_y) {
   using grid::kTileBits;
   using grid::kTileSize;
   const double res = map.resolution();
   const Eigen::Vector2d hit(hit_x, hit_y);
   const Eigen::Vector2i c(c_x, c_y), f(f_x, f_y);
-  const int k = kKernel == kKernelFromConfig ? config_.kernel_size : kKernel, width = 2 * k + 1;
-  const bool free_check = kKernel == kKernelFromConfig ? config_.free_check : true;
+  const int k = kKernel == kKernelFromConfig ? config.kernel_size : kKernel, width = 2 * k + 1;
+  const bool free_check = kKernel == kKernelFromConfig ? config.free_check : true;
   const std::uint32_t width_mask = (std::uint32_t{1} << width) - 1;
   const double to_m = res * (1.0 / grid::Tile::kMeanScale);
   double best = std::numeric_limits<double>::infinity();
@@ -145,17 +159,98 @@ template <int kKernel>
   return result();
 }
 
+// d2[j] = NearestSquared of beam index[j] placed by `to_map` (a laser pose's Mapping()), j < m ≤ kBlock.
 template <int kKernel>
-[[gnu::always_inline]] inline void ScanMatcher::SearchBlock(const grid::LogOddsGrid& map,
-                                                            const Pose2::PointMap& to_map, const MatchBeams& beams,
-                                                            const std::size_t* index, std::size_t m,
-                                                            double* d2) const {
+[[gnu::always_inline]] inline void SearchBlock(const MatcherConfig& config, const grid::LogOddsGrid& map,
+                                               const Pose2::PointMap& to_map, const MatchBeams& beams,
+                                               const std::size_t* index, std::size_t m, double* d2) {
   PlacedBeams<kBlock> placed;
   placed.Place(to_map, 1.0 / map.resolution(), beams, index, m);
   for (std::size_t j = 0; j < m; ++j)
-    d2[j] = NearestSquared<kKernel>(map, placed.hx[j], placed.hy[j], placed.cx[j], placed.cy[j], placed.fx[j],
+    d2[j] = NearestSquared<kKernel>(config, map, placed.hx[j], placed.hy[j], placed.cx[j], placed.cy[j], placed.fx[j],
                                     placed.fy[j]);
 }
+
+template <bool kOrdered, int kKernel>
+double SumWith(const MatcherConfig& config, const grid::LogOddsGrid& map, const Pose2& laser_pose,
+               const MatchBeams& beams, double threshold, const std::uint32_t* order, double* terms) {
+  // The bound is tested every kBlock beams (a test costs a few instructions, a beam dozens of cycles).
+  // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms,
+  // in any order, is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum
+  // stopped here could not have passed `threshold` had it run to the end. A block's nearest-cell
+  // searches run first and its exponentials and sum after them, in the order taken: the same sum as
+  // one loop doing both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1,
+  // BM_FilterUpdate/30, 2026-12-17), since the searches' loads and the exponentials' arithmetic then
+  // overlap better.
+  const Pose2::PointMap to_map = laser_pose.Mapping();
+  const double inv_sigma = 1.0 / config.sigma;
+  const std::size_t n = beams.points.size();
+  const double margin = 1e-6 + 1e-15 * static_cast<double>(n) * static_cast<double>(n);
+  std::array<double, kBlock> d2;
+  std::array<std::size_t, kBlock> index;
+  double score = 0.0;
+  for (std::size_t i = 0; i < n; i += kBlock) {
+    if (score + static_cast<double>(n - i) + margin < threshold) return score;
+    const std::size_t m = std::min(kBlock, n - i);
+    for (std::size_t j = 0; j < m; ++j) index[j] = kOrdered && order != nullptr ? order[i + j] : i + j;
+    SearchBlock<kKernel>(config, map, to_map, beams, index.data(), m, d2.data());
+    for (std::size_t j = 0; j < m; ++j) {
+      const double term = d2[j] >= 0 ? ExpNeg(d2[j] * inv_sigma) : 0.0;
+      if constexpr (kOrdered) terms[index[j]] = term;
+      score += term;  // adding a zero leaves a sum as it was, bit for bit
+    }
+  }
+  if (!kOrdered || order == nullptr) return score;
+  // Run to the end in another order: the sum in beam-index order (Score's value).
+  double in_order = 0.0;
+  for (std::size_t i = 0; i < n; ++i) in_order += terms[i];
+  return in_order;
+}
+
+// ScoreInOrder's loop (SumWith, for the kernel IsDefaultKernel picks); kOrdered: take `order`
+// (when not null) and record `terms` (not null). Likelihood picks LikelihoodWith's kernel likewise.
+template <bool kOrdered>
+double Sum(const MatcherConfig& config, const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
+           double threshold, const std::uint32_t* order, double* terms) {
+  return IsDefaultKernel(config)
+             ? SumWith<kOrdered, kKernelDefault>(config, map, laser_pose, beams, threshold, order, terms)
+             : SumWith<kOrdered, kKernelFromConfig>(config, map, laser_pose, beams, threshold, order, terms);
+}
+
+template <bool kWithScore, int kKernel>
+ScanLikelihood LikelihoodWith(const MatcherConfig& config, const grid::LogOddsGrid& map, const Pose2& laser_pose,
+                              const MatchBeams& beams) {
+  const Pose2::PointMap to_map = laser_pose.Mapping();
+  const double no_hit = config.null_likelihood / config.lsigma;
+  const std::size_t n = beams.points.size();
+  std::array<double, kBlock> d2;
+  std::array<std::size_t, kBlock> index;
+  ScanLikelihood out;
+  for (std::size_t i = 0; i < n; i += kBlock) {
+    const std::size_t m = std::min(kBlock, n - i);
+    for (std::size_t j = 0; j < m; ++j) index[j] = i + j;
+    SearchBlock<kKernel>(config, map, to_map, beams, index.data(), m, d2.data());
+    for (std::size_t j = 0; j < m; ++j) {
+      if (d2[j] >= 0) {
+        if constexpr (kWithScore) out.score += ExpNeg(d2[j] / config.sigma);
+        out.log_likelihood += -d2[j] / config.lsigma;
+        ++out.matched;
+      } else {
+        out.log_likelihood += no_hit;
+      }
+    }
+  }
+  return out;
+}
+
+template <bool kWithScore>
+ScanLikelihood Likelihood(const MatcherConfig& config, const grid::LogOddsGrid& map, const Pose2& laser_pose,
+                          const MatchBeams& beams) {
+  return IsDefaultKernel(config) ? LikelihoodWith<kWithScore, kKernelDefault>(config, map, laser_pose, beams)
+                                 : LikelihoodWith<kWithScore, kKernelFromConfig>(config, map, laser_pose, beams);
+}
+
+}  // namespace
 
 double ScanMatcher::Score(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const {
   return ScoreAbove(map, laser_pose, beams, -std::numeric_limits<double>::infinity());
@@ -171,96 +266,19 @@ double ScanMatcher::ScoreInOrder(const grid::LogOddsGrid& map, const Pose2& lase
   if (order != nullptr && terms == nullptr && !beams.points.empty())
     throw std::invalid_argument("ScanMatcher::ScoreInOrder: an order needs a terms buffer to sum in beam order");
   // Score and ScoreAbove (no order, no terms) keep the loop without the per-beam index and store.
-  if (order == nullptr && terms == nullptr) return Sum<false>(map, laser_pose, beams, threshold, nullptr, nullptr);
-  return Sum<true>(map, laser_pose, beams, threshold, order, terms);
-}
-
-template <bool kOrdered>
-double ScanMatcher::Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
-                        double threshold, const std::uint32_t* order, double* terms) const {
-  return IsDefaultKernel() ? SumWith<kOrdered, kKernelDefault>(map, laser_pose, beams, threshold, order, terms)
-                           : SumWith<kOrdered, kKernelFromConfig>(map, laser_pose, beams, threshold, order, terms);
-}
-
-template <bool kOrdered, int kKernel>
-double ScanMatcher::SumWith(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams,
-                            double threshold, const std::uint32_t* order, double* terms) const {
-  // The bound is tested every kBlock beams (a test costs a few instructions, a beam dozens of cycles).
-  // Exactness: each term is ExpNeg(x) ≤ 1 + 2e-15 (x ≥ 0), and a floating-point sum of n such terms,
-  // in any order, is within n²·1.2e-16 of the exact one, so with a margin above twice that a sum
-  // stopped here could not have passed `threshold` had it run to the end. A block's nearest-cell
-  // searches run first and its exponentials and sum after them, in the order taken: the same sum as
-  // one loop doing both, 9 % faster per score and 2-6 % per filter update (BM_MatcherScore/1/1,
-  // BM_FilterUpdate/30, 2026-12-17), since the searches' loads and the exponentials' arithmetic then
-  // overlap better.
-  const Pose2::PointMap to_map = laser_pose.Mapping();
-  const double inv_sigma = 1.0 / config_.sigma;
-  const std::size_t n = beams.points.size();
-  const double margin = 1e-6 + 1e-15 * static_cast<double>(n) * static_cast<double>(n);
-  std::array<double, kBlock> d2;
-  std::array<std::size_t, kBlock> index;
-  double score = 0.0;
-  for (std::size_t i = 0; i < n; i += kBlock) {
-    if (score + static_cast<double>(n - i) + margin < threshold) return score;
-    const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) index[j] = kOrdered && order != nullptr ? order[i + j] : i + j;
-    SearchBlock<kKernel>(map, to_map, beams, index.data(), m, d2.data());
-    for (std::size_t j = 0; j < m; ++j) {
-      const double term = d2[j] >= 0 ? ExpNeg(d2[j] * inv_sigma) : 0.0;
-      if constexpr (kOrdered) terms[index[j]] = term;
-      score += term;  // adding a zero leaves a sum as it was, bit for bit
-    }
-  }
-  if (!kOrdered || order == nullptr) return score;
-  // Run to the end in another order: the sum in beam-index order (Score's value).
-  double in_order = 0.0;
-  for (std::size_t i = 0; i < n; ++i) in_order += terms[i];
-  return in_order;
-}
-
-template <bool kWithScore>
-ScanLikelihood ScanMatcher::Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose,
-                                       const MatchBeams& beams) const {
-  return IsDefaultKernel() ? LikelihoodWith<kWithScore, kKernelDefault>(map, laser_pose, beams)
-                           : LikelihoodWith<kWithScore, kKernelFromConfig>(map, laser_pose, beams);
-}
-
-template <bool kWithScore, int kKernel>
-ScanLikelihood ScanMatcher::LikelihoodWith(const grid::LogOddsGrid& map, const Pose2& laser_pose,
-                                           const MatchBeams& beams) const {
-  const Pose2::PointMap to_map = laser_pose.Mapping();
-  const double no_hit = config_.null_likelihood / config_.lsigma;
-  const std::size_t n = beams.points.size();
-  std::array<double, kBlock> d2;
-  std::array<std::size_t, kBlock> index;
-  ScanLikelihood out;
-  for (std::size_t i = 0; i < n; i += kBlock) {
-    const std::size_t m = std::min(kBlock, n - i);
-    for (std::size_t j = 0; j < m; ++j) index[j] = i + j;
-    SearchBlock<kKernel>(map, to_map, beams, index.data(), m, d2.data());
-    for (std::size_t j = 0; j < m; ++j) {
-      if (d2[j] >= 0) {
-        if constexpr (kWithScore) out.score += ExpNeg(d2[j] / config_.sigma);
-        out.log_likelihood += -d2[j] / config_.lsigma;
-        ++out.matched;
-      } else {
-        out.log_likelihood += no_hit;
-      }
-    }
-  }
-  return out;
+  if (order == nullptr && terms == nullptr) return Sum<false>(config_, map, laser_pose, beams, threshold, nullptr, nullptr);
+  return Sum<true>(config_, map, laser_pose, beams, threshold, order, terms);
 }
 
 ScanLikelihood ScanMatcher::LikelihoodAndScore(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                                const MatchBeams& beams) const {
-  return Likelihood<true>(map, laser_pose, beams);
+  return Likelihood<true>(config_, map, laser_pose, beams);
 }
 
 double ScanMatcher::LogLikelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose,
                                   const MatchBeams& beams) const {
-  return Likelihood<false>(map, laser_pose, beams).log_likelihood;
+  return Likelihood<false>(config_, map, laser_pose, beams).log_likelihood;
 }
-
 namespace {
 
 // The order in which the climb scores a move's beams: by their shortfall 1 − term at the current

@@ -91,39 +91,6 @@ class ScanMatcher {
                        const MatchBeams* coarse = nullptr, const ClimbPenalty& penalty = {}) const;
 
  private:
-  // Beams per block of ScoreInOrder (ScoreAbove, Score) and Likelihood: a block's beams are placed,
-  // then searched, then summed (and ScoreInOrder tests its bound once per block).
-  static constexpr std::size_t kBlock = 16;
-  // The nearest-cell search's kernel: kKernelFromConfig takes kernel_size and free_check from the
-  // config; kKernelDefault is GMapping's (kernel_size 1, free check on) with its constants compiled
-  // in. Both give the same values bit for bit; the loops below take the second when the config is
-  // GMapping's.
-  static constexpr int kKernelFromConfig = -1;
-  static constexpr int kKernelDefault = 1;
-  bool IsDefaultKernel() const { return config_.kernel_size == kKernelDefault && config_.free_check; }
-  // Squared distance (m²) from the end point `hit` (map frame) in cell c to the nearest valid
-  // occupied cell's hit mean, or < 0; f is the cell one cell back from `hit` towards the sensor.
-  template <int kKernel>
-  double NearestSquared(const grid::LogOddsGrid& map, double hit_x, double hit_y, int c_x, int c_y, int f_x,
-                        int f_y) const;
-  template <std::size_t N>
-  struct PlacedBeams;
-  // d2[j] = NearestSquared of beam index[j] placed by `to_map` (a laser pose's Mapping()), j < m ≤ kBlock.
-  template <int kKernel>
-  void SearchBlock(const grid::LogOddsGrid& map, const Pose2::PointMap& to_map, const MatchBeams& beams,
-                   const std::size_t* index, std::size_t m, double* d2) const;
-  // ScoreInOrder's loop (SumWith, for the kernel IsDefaultKernel picks); kOrdered: take `order`
-  // (when not null) and record `terms` (not null). Likelihood picks LikelihoodWith's kernel likewise.
-  template <bool kOrdered>
-  double Sum(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,
-             const std::uint32_t* order, double* terms) const;
-  template <bool kOrdered, int kKernel>
-  double SumWith(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams, double threshold,
-                 const std::uint32_t* order, double* terms) const;
-  template <bool kWithScore>
-  ScanLikelihood Likelihood(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
-  template <bool kWithScore, int kKernel>
-  ScanLikelihood LikelihoodWith(const grid::LogOddsGrid& map, const Pose2& laser_pose, const MatchBeams& beams) const;
   MatcherConfig config_;
 };
 

@@ -96,5 +96,23 @@ TEST(TrajectoryError, AssociationByNearestStampWithinTolerance) {
   EXPECT_THROW(ComputeTrajectoryError(rep, est), std::invalid_argument);
 }
 
+// Unstamped poses paired by index (the SLAM tests' and benchmarks' ATE): the scaled square's value,
+// equal to ComputeTrajectoryError's by index; unequal lengths and a single pose are errors.
+TEST(TrajectoryError, AlignedAteRmseOfUnstampedPoses) {
+  const std::vector<Pose2> ref = {{1, 1, 0}, {-1, 1, 0}, {-1, -1, 0}, {1, -1, 0}};
+  std::vector<Pose2> est;
+  const Pose2 t{3.0, -2.0, 2.5};
+  for (const Pose2& p : ref) est.push_back(t * Pose2{1.1 * p.x, 1.1 * p.y, 0.1});
+  EXPECT_NEAR(AlignedAteRmse(ref, est), 0.1 * std::sqrt(2.0), 1e-12);
+  std::vector<StampedPose> r, e;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    r.push_back({0.0, ref[i]});
+    e.push_back({0.0, est[i]});
+  }
+  EXPECT_EQ(AlignedAteRmse(ref, est), ComputeTrajectoryError(r, e).ate_rmse_m);
+  EXPECT_THROW(AlignedAteRmse(ref, {est.begin(), est.end() - 1}), std::invalid_argument);
+  EXPECT_THROW(AlignedAteRmse({ref[0]}, {est[0]}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mwf::eval

@@ -43,19 +43,22 @@ void TileBudget::EndPhase() {
   peak_tiles_ = std::max(peak_tiles_, phase_base_ + phase_acquired_.load(std::memory_order_relaxed));
 }
 
+void CheckGridConfig(const GridConfig& c, const LimitCheck& check) {
+  check(std::isfinite(c.resolution_m) && c.resolution_m >= 1e-3 && c.resolution_m <= 10.0, "resolution_m",
+        "a number in [0.001, 10] (m)");
+  check(std::isfinite(c.hit_logodds) && c.hit_logodds > 0.0f, "hit_logodds", "a finite number > 0");
+  check(std::isfinite(c.miss_logodds) && c.miss_logodds < 0.0f, "miss_logodds", "a finite number < 0");
+  check(std::isfinite(c.clamp_logodds) && c.clamp_logodds > 0.0f, "clamp_logodds", "a finite number > 0");
+  check(std::isfinite(c.occupied_logodds) && std::abs(c.occupied_logodds) < c.clamp_logodds, "occupied_logodds",
+        "a number strictly between -clamp_logodds and clamp_logodds");
+  check(std::isfinite(c.max_memory_mb) && c.max_memory_mb >= 0.0, "max_memory_mb", "a finite number >= 0 (0 = no bound)");
+  check(std::isfinite(c.max_extent_m) && c.max_extent_m > 0.0, "max_extent_m", "a finite number > 0");
+}
+
 void CheckGridConfig(const GridConfig& c) {
-  auto need = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("grid config: ") + what);
-  };
-  need(std::isfinite(c.resolution_m) && c.resolution_m >= 1e-3 && c.resolution_m <= 10.0,
-       "resolution_m must be in [0.001, 10] m");
-  need(std::isfinite(c.hit_logodds) && c.hit_logodds > 0.0f, "hit_logodds must be > 0");
-  need(std::isfinite(c.miss_logodds) && c.miss_logodds < 0.0f, "miss_logodds must be < 0");
-  need(std::isfinite(c.clamp_logodds) && c.clamp_logodds > 0.0f, "clamp_logodds must be > 0");
-  need(std::isfinite(c.occupied_logodds) && std::abs(c.occupied_logodds) < c.clamp_logodds,
-       "occupied_logodds must lie strictly between -clamp_logodds and clamp_logodds");
-  need(std::isfinite(c.max_memory_mb) && c.max_memory_mb >= 0.0, "max_memory_mb must be >= 0 (0 = no bound)");
-  need(std::isfinite(c.max_extent_m) && c.max_extent_m > 0.0, "max_extent_m must be > 0");
+  CheckGridConfig(c, [](bool ok, const std::string& key, const std::string& expected) {
+    if (!ok) throw std::invalid_argument("grid config: " + key + ": expected " + expected);
+  });
 }
 
 LogOddsGrid::LogOddsGrid(const GridConfig& config)

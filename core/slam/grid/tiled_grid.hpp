@@ -9,8 +9,10 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/types/occupancy_grid.hpp"
@@ -105,7 +107,16 @@ struct GridConfig {
   double max_extent_m = 4000.0;   // bound on the side of the grid's bounding box
 };
 
-// Validates a GridConfig; throws std::invalid_argument naming the field.
+// One limit of a config field: `ok` false means the field `key` (its key path in the config's YAML,
+// e.g. "resolution_m") is outside what `expected` says ("a finite number > 0"). A config's check
+// function calls it once per limit, in a fixed order; it throws when !ok, so the first field out of
+// range is the one reported (a loader adds the file position, a constructor throws
+// std::invalid_argument).
+using LimitCheck = std::function<void(bool ok, const std::string& key, const std::string& expected)>;
+
+// The limits of a GridConfig's fields, each passed to `check` (the one statement of them).
+void CheckGridConfig(const GridConfig& c, const LimitCheck& check);
+// CheckGridConfig with a check that throws std::invalid_argument "grid config: KEY: expected ...".
 void CheckGridConfig(const GridConfig& c);
 
 // Integer cell coordinates: cell (ix, iy) covers [ix·res, (ix+1)·res) × [iy·res, (iy+1)·res) in the

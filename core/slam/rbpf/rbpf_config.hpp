@@ -71,12 +71,17 @@ struct RbpfConfig {
   std::uint64_t seed = 1;            // random streams derive from (seed, "rbpf")
 };
 
+// The valid ranges of all fields (grid's and matcher's included), each passed to `check` with its key
+// path as in the YAML file ("matcher.sigma"): the one statement of them, which the loader and the
+// RbpfSlam constructor both apply.
+void CheckRbpfConfig(const RbpfConfig& c, const grid::LimitCheck& check);
 // Throws std::invalid_argument naming the first field out of range.
 void CheckRbpfConfig(const RbpfConfig& c);
 
 // Reads an RbpfConfig from a mapping (keys as the field names, nested `grid`, `matcher`, `motion`,
-// `laser_pose_on_base: [x, y, theta]`), starting from `defaults`; unknown keys and bad values throw
-// config::ConfigError naming file:line:col and key.
+// `laser_pose_on_base: [x, y, theta]`), starting from `defaults`; unknown keys, values of the wrong
+// type and values outside CheckRbpfConfig's limits throw config::ConfigError naming file:line:col
+// and key.
 RbpfConfig LoadRbpfConfig(config::MapReader& reader, const RbpfConfig& defaults = {});
 
 }  // namespace mwf::slam::rbpf

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 namespace mwf::slam::rbpf {
 namespace {
 
@@ -98,6 +102,36 @@ TEST(RbpfConfig, ErrorsNameFileLineAndKey) {
   bad.motion_prior_weight = std::nan("");
   EXPECT_THROW(CheckRbpfConfig(bad), std::invalid_argument);
   EXPECT_THROW(Load("grid: {occupied_logodds: 6}\n"), config::ConfigError);
+}
+
+// One statement of the limits: the loader reports CheckRbpfConfig's first failing limit at its key,
+// the checks name nested keys by their YAML path, and the scan matcher's constructor applies the
+// same matcher limits.
+TEST(RbpfConfig, LoaderAndConstructorShareTheLimits) {
+  const std::string sigma = ErrorOf("matcher:\n  lsigma: 0\n");
+  EXPECT_NE(sigma.find("rbpf.yaml:2:11: key 'matcher.lsigma': expected a finite number > 0, got '0'"),
+            std::string::npos)
+      << sigma;
+  const std::string occupied = ErrorOf("grid: {clamp_logodds: 2, occupied_logodds: 3}\n");
+  EXPECT_NE(occupied.find("key 'grid.occupied_logodds'"), std::string::npos) << occupied;
+  const std::string threads = ErrorOf("threads: 300\n");
+  EXPECT_NE(threads.find("key 'threads': expected a whole number in [1, 256], got '300'"), std::string::npos) << threads;
+  std::vector<std::string> keys;
+  CheckRbpfConfig(RbpfConfig{}, [&keys](bool ok, const std::string& key, const std::string&) {
+    EXPECT_TRUE(ok) << key;
+    keys.push_back(key);
+  });
+  for (const char* k : {"particles", "grid.resolution_m", "matcher.sigma", "motion.srr", "threads"})
+    EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
+  RbpfConfig bad;
+  bad.matcher.null_likelihood = 0.5;
+  try {
+    CheckRbpfConfig(bad);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "rbpf config: matcher.null_likelihood: expected a finite number <= 0");
+  }
+  EXPECT_THROW(ScanMatcher{bad.matcher}, std::invalid_argument);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "core/slam/rbpf/exp_neg.hpp"
 
@@ -15,13 +16,24 @@ namespace {
 constexpr int kMaxLoops = 500;  // guard; a climb normally ends after 10-30 loops
 }  // namespace
 
+void CheckMatcherConfig(const MatcherConfig& m, const grid::LimitCheck& check) {
+  auto positive = [&check](double v, const char* key) { check(std::isfinite(v) && v > 0, key, "a finite number > 0"); };
+  positive(m.sigma, "sigma");
+  check(m.kernel_size >= 0 && m.kernel_size <= 10, "kernel_size", "a whole number in [0, 10]");
+  positive(m.lstep, "lstep");
+  positive(m.astep, "astep");
+  check(m.iterations >= 0 && m.iterations <= 30, "iterations", "a whole number in [0, 30]");
+  positive(m.lsigma, "lsigma");
+  check(std::isfinite(m.null_likelihood) && m.null_likelihood <= 0, "null_likelihood", "a finite number <= 0");
+  check(m.coarse_levels >= 0 && m.coarse_levels <= 31, "coarse_levels", "a whole number in [0, 31]");
+  check(std::isfinite(m.coarse_point_spacing_m) && m.coarse_point_spacing_m >= 0, "coarse_point_spacing_m",
+        "a finite number >= 0");
+}
+
 ScanMatcher::ScanMatcher(const MatcherConfig& config) : config_(config) {
-  if (!(config_.sigma > 0) || !(config_.lsigma > 0) || config_.kernel_size < 0 || config_.kernel_size > 10 ||
-      !(config_.lstep > 0) || !(config_.astep > 0) || config_.iterations < 0 || config_.iterations > 30 ||
-      config_.coarse_levels < 0 || config_.coarse_levels > 31 || !(config_.coarse_point_spacing_m >= 0))
-    throw std::invalid_argument(
-        "scan matcher config: sigma, lsigma, lstep, astep must be > 0, kernel_size in [0, 10], iterations in [0, 30], "
-        "coarse_levels in [0, 31], coarse_point_spacing_m >= 0");
+  CheckMatcherConfig(config_, [](bool ok, const std::string& key, const std::string& expected) {
+    if (!ok) throw std::invalid_argument("scan matcher config: " + key + ": expected " + expected);
+  });
 }
 
 MatchBeams ThinBeams(const MatchBeams& beams, double spacing_m) {

@@ -32,6 +32,10 @@ struct MatcherConfig {
   double coarse_point_spacing_m = 0.1;
 };
 
+// The limits of a MatcherConfig's fields, each passed to `check` (grid::LimitCheck; the one
+// statement of them, which the ScanMatcher constructor and CheckRbpfConfig apply).
+void CheckMatcherConfig(const MatcherConfig& c, const grid::LimitCheck& check);
+
 // End points and unit directions of the beams used for matching, in the laser frame.
 struct MatchBeams {
   std::vector<Eigen::Vector2d> points;
@@ -59,6 +63,7 @@ struct MatchResult {
 
 class ScanMatcher {
  public:
+  // Throws std::invalid_argument naming the first field out of range (CheckMatcherConfig).
   explicit ScanMatcher(const MatcherConfig& config);
   const MatcherConfig& config() const { return config_; }
   // Score of the beams placed at `laser_pose` (map frame) against `map`.

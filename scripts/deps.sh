@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(cmake g++ make pkg-config python3
       libbox2d-dev libeigen3-dev liboctomap-dev libyaml-cpp-dev
       googletest libgtest-dev libgmock-dev libbenchmark-dev
-      libosmesa6-dev libpng-dev zlib1g-dev libbz2-dev liblz4-dev libnanoflann-dev libceres-dev
+      libosmesa6-dev libpng-dev zlib1g-dev libbz2-dev liblz4-dev libnanoflann-dev libceres-dev nlohmann-json3-dev
       libopencv-ml-dev libopencv-core-dev libcli11-dev libspdlog-dev libfmt-dev)
 missing=()
 for p in "${PKGS[@]}"; do

@@ -7,6 +7,7 @@
 
 #include "bench/cli/command.hpp"
 #include "bench/eval/adnn.hpp"
+#include "bench/export/json_io.hpp"
 #include "bench/export/map_io.hpp"
 #include "bench/render/overlay.hpp"
 
@@ -35,12 +36,7 @@ void RunEvalMap(const EvalMapOptions& o) {
   std::printf("registration est->gt: x %.4f m, y %.4f m, theta %.3f deg; ICP residual %.2f cm after %d iterations\n",
               r.est_to_gt.x, r.est_to_gt.y, r.est_to_gt.theta * 180.0 / M_PI, 100.0 * r.icp_residual_m,
               r.icp_iterations);
-  if (!o.json_path.empty()) {
-    std::FILE* f = std::fopen(o.json_path.c_str(), "w");
-    if (!f) throw std::runtime_error(o.json_path + ": cannot open for writing");
-    std::fprintf(f, "%s\n", mwf::eval::AdnnToJson(r).c_str());
-    if (std::fclose(f) != 0) throw std::runtime_error(o.json_path + ": write failed");
-  }
+  if (!o.json_path.empty()) mwf::exporter::WriteJsonFile(o.json_path, mwf::eval::AdnnToJson(r));
   if (!o.overlay_path.empty()) {
     mwf::render::OverlayOptions ov;
     ov.occupied_thresh = o.occupied_thresh;

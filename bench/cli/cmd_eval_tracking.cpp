@@ -5,13 +5,13 @@
 // sector on truth and tracks, match < 0.75 m; bench/eval_tracking/bag_run.hpp).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include "bench/cli/command.hpp"
 #include "bench/eval_tracking/association_outputs.hpp"
 #include "bench/eval_tracking/bag_cli.hpp"
 #include "bench/eval_tracking/sector_options.hpp"
+#include "bench/export/json_io.hpp"
 
 namespace {
 
@@ -21,12 +21,6 @@ struct Args {
   double threshold_m = 0.75;
   std::string json, out;
 };
-
-void WriteJson(const std::string& path, const mwf::eval_tracking::ClearMotResult& m) {
-  std::ofstream f(path);
-  f << m.ToJson() << "\n";
-  if (!f) throw std::runtime_error("cannot write " + path);
-}
 
 void Run(const Args& a) {
   mwf::eval_tracking::BagRunOptions o = mwf::eval_tracking::ResolveBagCliArgs(a.in);
@@ -44,12 +38,12 @@ void Run(const Args& a) {
               r.scans.size(), r.bad_scans, r.truth_messages, r.truth.size(), r.truth_unmatched, r.truth_after_bad_scan);
   std::printf("MOTA %.3f  MOTP %.3f m  misses %zu  false positives %zu  ID switches %zu  (of %zu true, %zu matched)\n",
               m.Mota(), m.Motp(), m.misses, m.false_positives, m.id_switches, m.ground_truth, m.matches);
-  if (!a.json.empty()) WriteJson(a.json, m);
+  if (!a.json.empty()) mwf::exporter::WriteJsonFile(a.json, m.ToJson());
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
     mwf::eval_tracking::WriteAssociationsCsv(r, a.out + "/associations.csv");
     mwf::eval_tracking::RenderAssociations(r, a.out + "/associations.png");
-    WriteJson(a.out + "/mot.json", m);
+    mwf::exporter::WriteJsonFile(a.out + "/mot.json", m.ToJson());
     std::printf("wrote %s/associations.csv, associations.png and mot.json\n", a.out.c_str());
   }
 }

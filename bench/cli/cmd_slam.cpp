@@ -8,12 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <stdexcept>
 
 #include "bench/cli/command.hpp"
 #include "bench/cli/slam_backends.hpp"
+#include "bench/export/json_io.hpp"
 #include "bench/export/map_io.hpp"
 #include "bench/export/trajectory_io.hpp"
 #include "bench/run/peak_memory.hpp"
@@ -154,22 +154,29 @@ void AddOdometryNoise(Input& in, std::uint64_t seed, double k_t, double k_r) {
 void WriteMetrics(const std::string& path, const std::string& log, const std::string& backend, const slam::Slam& s,
                   std::size_t scans, double wall_s, double mean_update_ms, double mean_processed_ms,
                   std::size_t processed, const pipeline::Pipeline* pipe) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot write");
-  f << "{\n  \"log\": \"" << log << "\",\n  \"slam\": \"" << backend << "\",\n  \"input_scans\": " << scans
-    << ",\n  \"wall_s\": " << wall_s << ",\n  \"mean_add_scan_ms\": " << mean_update_ms
-    << ",\n  \"mean_processed_update_ms\": " << mean_processed_ms << ",\n  \"timed_processed_updates\": " << processed
-    << ",\n  \"peak_resident_mb\": " << run::PeakResidentMb()
-    << ",\n  \"filter_enabled\": " << (pipe ? "true" : "false");
+  using exporter::NumberG;  // doubles with the 6 significant digits std::ostream printed
+  exporter::Json m;
+  m["log"] = log;
+  m["slam"] = backend;
+  m["input_scans"] = scans;
+  m["wall_s"] = NumberG(wall_s);
+  m["mean_add_scan_ms"] = NumberG(mean_update_ms);
+  m["mean_processed_update_ms"] = NumberG(mean_processed_ms);
+  m["timed_processed_updates"] = processed;
+  m["peak_resident_mb"] = NumberG(run::PeakResidentMb());
+  m["filter_enabled"] = pipe != nullptr;
   if (pipe) {
     const pipeline::PipelineStats& ps = pipe->stats();
-    f << ",\n  \"pipeline\": {\"scans\": " << ps.scans << ", \"skipped_inconsistent\": " << ps.skipped_inconsistent
-      << ", \"skipped_no_odometry\": " << ps.skipped_no_odometry << ", \"skipped_time\": " << ps.skipped_time
-      << ", \"beams_removed\": " << ps.beams_removed << ", \"people_started\": " << pipe->tracker().Stats().people_started
-      << "}";
+    m["pipeline"] = {{"scans", ps.scans},
+                     {"skipped_inconsistent", ps.skipped_inconsistent},
+                     {"skipped_no_odometry", ps.skipped_no_odometry},
+                     {"skipped_time", ps.skipped_time},
+                     {"beams_removed", ps.beams_removed},
+                     {"people_started", pipe->tracker().Stats().people_started}};
   }
-  for (const auto& [k, v] : s.Stats().values) f << ",\n  \"" << k << "\": " << v;
-  f << "\n}\n";
+  // The back end's counters at the top level (a name equal to a key above would replace its value).
+  for (const auto& [k, v] : s.Stats().values) m[k] = NumberG(v);
+  exporter::WriteJsonFile(path, m);
 }
 
 // The tracker and filter configuration from the `--set perception|tracker|filter.KEY=VALUE`

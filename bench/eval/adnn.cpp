@@ -5,11 +5,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "bench/eval/nearest.hpp"
+#include "bench/export/json_io.hpp"
 
 namespace mwf::eval {
 namespace {
@@ -177,16 +177,20 @@ AdnnResult ComputeAdnn(const OccupancyGrid& gt, const OccupancyGrid& est, const 
   return ComputeAdnn(OccupiedPoints(gt, config.occupied_thresh), OccupiedPoints(est, config.occupied_thresh), config);
 }
 
-std::string AdnnToJson(const AdnnResult& r) {
+nlohmann::ordered_json AdnnToJson(const AdnnResult& r) {
+  using exporter::NumberF;
   const double residual_cm = std::isfinite(r.icp_residual_m) ? 100.0 * r.icp_residual_m : -1.0;
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\"adnn_cm\": %.4f, \"adnn_reverse_cm\": %.4f, \"gt_points\": %zu, \"est_points\": %zu, "
-                "\"est_to_gt\": {\"x\": %.6f, \"y\": %.6f, \"theta\": %.6f}, \"icp_residual_cm\": %.4f, "
-                "\"icp_iterations\": %d}",
-                100.0 * r.gt_to_est_m, 100.0 * r.est_to_gt_m, r.gt_points, r.est_points, r.est_to_gt.x, r.est_to_gt.y,
-                r.est_to_gt.theta, residual_cm, r.icp_iterations);
-  return buf;
+  nlohmann::ordered_json j;
+  j["adnn_cm"] = NumberF(100.0 * r.gt_to_est_m, 4);
+  j["adnn_reverse_cm"] = NumberF(100.0 * r.est_to_gt_m, 4);
+  j["gt_points"] = r.gt_points;
+  j["est_points"] = r.est_points;
+  j["est_to_gt"] = {{"x", NumberF(r.est_to_gt.x, 6)},
+                    {"y", NumberF(r.est_to_gt.y, 6)},
+                    {"theta", NumberF(r.est_to_gt.theta, 6)}};
+  j["icp_residual_cm"] = NumberF(residual_cm, 4);
+  j["icp_iterations"] = r.icp_iterations;
+  return j;
 }
 
 }  // namespace mwf::eval

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -66,8 +67,8 @@ double MeanNearestDistance(const Points& from, const Points& to);
 AdnnResult ComputeAdnn(const Points& gt, const Points& est, const AdnnConfig& config = {});
 // ADNN of two grids (occupied cells as points).
 AdnnResult ComputeAdnn(const OccupancyGrid& gt, const OccupancyGrid& est, const AdnnConfig& config = {});
-// One JSON object (no trailing newline): adnn_cm, adnn_reverse_cm, points, transform, residual
-// (icp_residual_cm -1 when ICP found no pairs).
-std::string AdnnToJson(const AdnnResult& r);
+// One JSON object: adnn_cm, adnn_reverse_cm, points, transform, residual (icp_residual_cm -1 when
+// ICP found no pairs); centimetres with 4 decimals, the transform with 6 (bench/export/json_io.hpp).
+nlohmann::ordered_json AdnnToJson(const AdnnResult& r);
 
 }  // namespace mwf::eval

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
 
 #include "bench/eval/adnn.hpp"
 #include "bench/eval/geometry_map.hpp"
@@ -164,9 +166,13 @@ TEST(Adnn, JsonHasCentimetres) {
   AdnnResult r;
   r.gt_to_est_m = 0.0612;
   r.est_to_gt_m = 0.8;
-  const std::string j = AdnnToJson(r);
-  EXPECT_NE(j.find("\"adnn_cm\": 6.1200"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"adnn_reverse_cm\": 80.0000"), std::string::npos) << j;
+  r.icp_residual_m = std::numeric_limits<double>::quiet_NaN();  // ICP found no pairs
+  const nlohmann::ordered_json j = AdnnToJson(r);
+  EXPECT_EQ(j.at("adnn_cm"), 6.12) << j;
+  EXPECT_EQ(j.at("adnn_reverse_cm"), 80.0) << j;
+  EXPECT_EQ(j.at("icp_residual_cm"), -1.0) << j;
+  EXPECT_EQ(j.begin().key(), "adnn_cm");  // the keys in the order of the header's list
+  EXPECT_EQ(j.at("est_to_gt").at("theta"), 0.0) << j;
 }
 
 }  // namespace

@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <numeric>
 #include <set>
 #include <stdexcept>
+
+#include "bench/export/json_io.hpp"
 
 namespace mwf::eval {
 namespace {
@@ -169,17 +170,24 @@ TrajectoryError ComputeTrajectoryError(const std::vector<StampedPose>& ref, cons
   return out;
 }
 
-std::string TrajectoryErrorToJson(const TrajectoryError& t) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "{\"assoc\": \"%s\", \"matched\": %zu, \"aligned\": %s, \"ate_rmse_m\": %.6f, \"ate_mean_m\": %.6f, "
-                "\"ate_median_m\": %.6f, \"ate_max_m\": %.6f, \"rot_mean_abs_deg\": %.6f, \"rot_rmse_deg\": %.6f, "
-                "\"rpe_pairs\": %zu, \"rpe_trans_mean_m\": %.6f, \"rpe_trans_std_m\": %.6f, \"rpe_rot_mean_deg\": %.6f, "
-                "\"rpe_rot_std_deg\": %.6f}",
-                t.by_index ? "index" : "time", t.matched, t.aligned ? "true" : "false", t.ate_rmse_m, t.ate_mean_m,
-                t.ate_median_m, t.ate_max_m, t.rot_mean_abs_deg, t.rot_rmse_deg, t.rpe_pairs, t.rpe_trans_mean_m,
-                t.rpe_trans_std_m, t.rpe_rot_mean_deg, t.rpe_rot_std_deg);
-  return buf;
+nlohmann::ordered_json TrajectoryErrorToJson(const TrajectoryError& t) {
+  auto d6 = [](double v) { return exporter::NumberF(v, 6); };
+  nlohmann::ordered_json j;
+  j["assoc"] = t.by_index ? "index" : "time";
+  j["matched"] = t.matched;
+  j["aligned"] = t.aligned;
+  j["ate_rmse_m"] = d6(t.ate_rmse_m);
+  j["ate_mean_m"] = d6(t.ate_mean_m);
+  j["ate_median_m"] = d6(t.ate_median_m);
+  j["ate_max_m"] = d6(t.ate_max_m);
+  j["rot_mean_abs_deg"] = d6(t.rot_mean_abs_deg);
+  j["rot_rmse_deg"] = d6(t.rot_rmse_deg);
+  j["rpe_pairs"] = t.rpe_pairs;
+  j["rpe_trans_mean_m"] = d6(t.rpe_trans_mean_m);
+  j["rpe_trans_std_m"] = d6(t.rpe_trans_std_m);
+  j["rpe_rot_mean_deg"] = d6(t.rpe_rot_mean_deg);
+  j["rpe_rot_std_deg"] = d6(t.rpe_rot_std_deg);
+  return j;
 }
 
 }  // namespace mwf::eval

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,7 @@ Pose2 AlignSe2(const std::vector<Eigen::Vector2d>& ref, const std::vector<Eigen:
 // association gets unequal lengths).
 TrajectoryError ComputeTrajectoryError(const std::vector<StampedPose>& ref, const std::vector<StampedPose>& est,
                                        const TrajectoryErrorConfig& config = {});
-// One JSON object (no trailing newline) with ate.py's key names.
-std::string TrajectoryErrorToJson(const TrajectoryError& e);
+// One JSON object with ate.py's key names; lengths and angles with 6 decimals (bench/export/json_io.hpp).
+nlohmann::ordered_json TrajectoryErrorToJson(const TrajectoryError& e);
 
 }  // namespace mwf::eval

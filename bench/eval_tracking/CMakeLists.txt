@@ -1,4 +1,4 @@
-mwf_library(mwf_eval_tracking SOURCES clear_mot.cpp truth_frames.cpp sector_options.cpp LIBS mwf_tracking Eigen3::Eigen)
+mwf_library(mwf_eval_tracking SOURCES clear_mot.cpp truth_frames.cpp sector_options.cpp LIBS mwf_tracking mwf_json_io Eigen3::Eigen)
 mwf_test(mwf_eval_tracking_test SOURCES clear_mot_test.cpp sector_options_test.cpp LIBS mwf_eval_tracking)
 # Detector + tracker over ROS bags and CLEAR-MOT against a truth topic (hw/ and core/perception).
 if(TARGET mwf_tracking_detect AND TARGET mwf_ros_msgs AND TARGET mwf_slam_graph)

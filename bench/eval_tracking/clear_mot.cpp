@@ -3,10 +3,10 @@
 #include "bench/eval_tracking/clear_mot.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <set>
 #include <stdexcept>
 
+#include "bench/export/json_io.hpp"
 #include "core/tracking/munkres.hpp"
 
 namespace mwf::eval_tracking {
@@ -50,14 +50,19 @@ double ClearMotResult::Mota() const {
 
 double ClearMotResult::Motp() const { return matches == 0 ? 0.0 : distance_sum_m / static_cast<double>(matches); }
 
-std::string ClearMotResult::ToJson() const {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\"frames\": %zu, \"ground_truth\": %zu, \"hypotheses\": %zu, \"matches\": %zu, \"correct\": %zu, "
-                "\"misses\": %zu, \"false_positives\": %zu, \"id_switches\": %zu, \"mota\": %.6f, \"motp_m\": %.6f}",
-                frames, ground_truth, hypotheses, matches, correct, misses, false_positives, id_switches, Mota(),
-                Motp());
-  return buf;
+nlohmann::ordered_json ClearMotResult::ToJson() const {
+  nlohmann::ordered_json j;
+  j["frames"] = frames;
+  j["ground_truth"] = ground_truth;
+  j["hypotheses"] = hypotheses;
+  j["matches"] = matches;
+  j["correct"] = correct;
+  j["misses"] = misses;
+  j["false_positives"] = false_positives;
+  j["id_switches"] = id_switches;
+  j["mota"] = exporter::NumberF(Mota(), 6);
+  j["motp_m"] = exporter::NumberF(Motp(), 6);
+  return j;
 }
 
 std::vector<MotEvent> ClearMot::AddFrame(const std::vector<MotObject>& truth_in, const std::vector<MotObject>& hyps_in) {

@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -52,8 +53,8 @@ struct ClearMotResult {
   double Mota() const;
   // MOTP = mean distance of matched pairs (m); 0 with no match.
   double Motp() const;
-  // The counts and both metrics as a JSON object.
-  std::string ToJson() const;
+  // The counts and both metrics (6 decimals, bench/export/json_io.hpp) as a JSON object.
+  nlohmann::ordered_json ToJson() const;
 };
 
 // What happened to one object or hypothesis in one frame.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace mwf::eval_tracking {
@@ -75,7 +76,8 @@ TEST(ClearMot, EmptyAndBadInput) {
   mot.AddFrame({O(1, nan, 0)}, {O(2, 0, nan)});
   EXPECT_EQ(mot.Result().ground_truth, 0u);
   EXPECT_THROW(mot.AddFrame({O(1, 0, 0), O(1, 1, 0)}, {}), std::invalid_argument);
-  EXPECT_NE(mot.Result().ToJson().find("\"mota\""), std::string::npos);
+  EXPECT_EQ(mot.Result().ToJson().at("mota"), 1.0);
+  EXPECT_EQ(mot.Result().ToJson().at("ground_truth"), 0u);
 }
 
 // The rules of clear_mot.py (leg_tracker_benchmarks), one test each; see clear_mot.hpp.

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "bench/eval_tracking/clear_mot.hpp"
 #include "core/perception/leg_training.hpp"
@@ -113,7 +114,7 @@ TEST(TrackingScenario, TwoPeopleCrossingKeepTheirIds) {
   EXPECT_NE(id_of[1], id_of[2]);
   EXPECT_GT(r.Mota(), 0.7) << r.ToJson();
   EXPECT_LT(r.Motp(), 0.2) << r.ToJson();
-  std::printf("crossing: %s\n", r.ToJson().c_str());
+  std::printf("crossing: %s\n", r.ToJson().dump().c_str());
 }
 
 }  // namespace

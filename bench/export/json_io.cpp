@@ -36,17 +36,20 @@ Json ReadJsonFile(const std::string& path) {
 
 namespace {
 
-double Reformatted(double v, const char* format, int digits) {
-  if (digits < 0 || digits > 17) throw std::invalid_argument("JSON number rounding: digits must be in [0, 17]");
-  if (!std::isfinite(v)) return v;
+Json Printed(double v, const char* format, int digits) {
+  if (digits < 0 || digits > 17) throw std::invalid_argument("JSON number: precision must be in [0, 17]");
+  if (!std::isfinite(v)) return nullptr;
   char b[400];  // "%.{d}f" of the largest double with d <= 17 fits (309 digits + point + 17)
   std::snprintf(b, sizeof b, format, digits, v);
+  const std::string text = b;
+  // An integer in JSON's grammar: digits after an optional minus sign, and in int64's range.
+  if (text.find_first_not_of("-0123456789") == std::string::npos && text.size() < 19) return std::stoll(text);
   return std::strtod(b, nullptr);
 }
 
 }  // namespace
 
-double RoundSignificant(double v, int digits) { return Reformatted(v, "%.*g", digits); }
-double RoundDecimals(double v, int decimals) { return Reformatted(v, "%.*f", decimals); }
+Json NumberG(double v, int significant) { return Printed(v, "%.*g", significant); }
+Json NumberF(double v, int decimals) { return Printed(v, "%.*f", decimals); }
 
 }  // namespace mwf::exporter

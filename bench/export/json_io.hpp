@@ -23,11 +23,12 @@ Json ParseJson(const std::string& text, const std::string& what);
 // is not valid JSON.
 Json ReadJsonFile(const std::string& path);
 
-// `v` as printf's "%.{digits}g" prints it, read back: the value a reader of the file gets when
-// the writer keeps `digits` significant digits (std::ostream's default is 6). Non-finite values
-// are returned unchanged; `digits` outside [0, 17] throws std::invalid_argument.
-double RoundSignificant(double v, int digits = 6);
-// `v` as printf's "%.{decimals}f" prints it, read back (as RoundSignificant).
-double RoundDecimals(double v, int decimals);
+// Numbers as mwf's files have always printed them, so readers get the same values: `v` as printf's
+// "%.{significant}g" (std::ostream's default, 6 digits) or "%.{decimals}f" prints it, read back as
+// a JSON reader reads that text: an integer when the text is one ("320", "0"), else a double
+// ("0.991793", "1e+09"). Non-finite `v` gives null. A precision outside [0, 17] throws
+// std::invalid_argument.
+Json NumberG(double v, int significant = 6);
+Json NumberF(double v, int decimals);
 
 }  // namespace mwf::exporter

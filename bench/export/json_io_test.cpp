@@ -45,7 +45,7 @@ TEST(JsonIo, WritesOrderedIndentedEscapedAndReadsBack) {
 TEST(JsonIo, NonFiniteNumbersBecomeNull) {
   Json j;
   j["nan"] = std::numeric_limits<double>::quiet_NaN();
-  j["inf"] = RoundSignificant(HUGE_VAL);
+  j["inf"] = NumberG(HUGE_VAL);
   EXPECT_EQ(j.dump(), "{\"nan\":null,\"inf\":null}");
 }
 
@@ -62,15 +62,18 @@ TEST(JsonIo, ErrorsNameTheFile) {
   EXPECT_EQ(ErrorOf([] { ParseJson("", "metrics.json"); }).rfind("metrics.json: not valid JSON: ", 0), 0u);
 }
 
-TEST(JsonIo, RoundingIsWhatPrintfPrinted) {
-  EXPECT_EQ(RoundSignificant(2.38174123), 2.38174);
-  EXPECT_EQ(RoundSignificant(1.2000123e-7), 1.20001e-07);
-  EXPECT_EQ(RoundSignificant(296203.0), 296203.0);
-  EXPECT_EQ(RoundSignificant(1e9), 1e9);
-  EXPECT_EQ(RoundDecimals(6.12000049, 4), 6.12);
-  EXPECT_EQ(RoundDecimals(-0.0007271, 6), -0.000727);
-  EXPECT_TRUE(std::isnan(RoundDecimals(std::nan(""), 4)));
-  EXPECT_THROW(RoundSignificant(1.0, 18), std::invalid_argument);
+TEST(JsonIo, NumbersAreWhatPrintfPrinted) {
+  EXPECT_EQ(NumberG(2.38174123).dump(), "2.38174");
+  EXPECT_EQ(NumberG(1.2000123e-7), 1.20001e-07);
+  EXPECT_EQ(NumberG(296203.0).dump(), "296203");  // printed "296203": an integer
+  EXPECT_TRUE(NumberG(-3.0).is_number_integer());
+  EXPECT_EQ(NumberG(1234567.0).dump(), "1234570.0");  // printed "1.23457e+06": a double
+  EXPECT_TRUE(NumberG(1e9).is_number_float());
+  EXPECT_EQ(NumberF(6.12000049, 4), 6.12);
+  EXPECT_TRUE(NumberF(1.0, 6).is_number_float());  // printed "1.000000"
+  EXPECT_EQ(NumberF(-0.0007271, 6), -0.000727);
+  EXPECT_TRUE(NumberF(std::nan(""), 4).is_null());
+  EXPECT_THROW(NumberG(1.0, 18), std::invalid_argument);
 }
 
 }  // namespace

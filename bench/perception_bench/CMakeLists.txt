@@ -1,6 +1,6 @@
 # Leg-detector data sets (real bags, simulation), `mwf train-legs`, data tests and benchmark.
 set(_sources real_data.cpp train_legs.cpp)
-set(_libs mwf_perception mwf_ros_msgs)
+set(_libs mwf_perception mwf_ros_msgs mwf_json_io)
 if(TARGET mwf_sim AND TARGET mwf_scenario)  # sim/ is added before bench/
   list(APPEND _sources sim_data.cpp)
   list(APPEND _libs mwf_sim mwf_scenario)

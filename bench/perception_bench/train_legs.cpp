@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/export/json_io.hpp"
 #include "bench/perception_bench/real_data.hpp"
 #include "core/types/rng.hpp"
 #ifdef MWF_PERCEPTION_HAVE_SIM
@@ -119,32 +119,41 @@ TrainLegsReport RunTrainLegs(const TrainLegsOptions& o) {
     report.results.push_back(r);
   }
   if (!o.out_model.empty()) forest.Save(o.out_model);
-  if (!o.report_json.empty()) {
-    std::ofstream out(o.report_json);
-    out << ReportJson(report, o);
-    if (!out) throw std::runtime_error("train-legs: cannot write report '" + o.report_json + "'");
-  }
+  if (!o.report_json.empty()) exporter::WriteJsonFile(o.report_json, ReportJson(report, o));
   return report;
 }
 
-std::string ReportJson(const TrainLegsReport& report, const TrainLegsOptions& o) {
-  std::ostringstream j;
-  j << "{\n  \"trained_on\": \"" << report.trained_on << "\",\n  \"seed\": " << o.seed
-    << ",\n  \"trees\": " << o.forest.num_trees << ",\n  \"negative_keep_fraction\": " << o.negative_keep_fraction << ",\n  \"min_confidence\": " << o.config.min_confidence
-    << ",\n  \"train_seconds\": " << report.train_seconds << ",\n  \"model\": \"" << o.out_model
-    << "\",\n  \"heldout\": [";
-  for (std::size_t i = 0; i < report.results.size(); ++i) {
-    const HeldOutResult& r = report.results[i];
-    j << (i ? "," : "") << "\n    {\"source\": \"" << r.source << "\", \"train_pos\": " << r.train_pos
-      << ", \"train_neg\": " << r.train_neg << ", \"test_pos\": " << r.test_pos << ", \"test_neg\": " << r.test_neg
-      << ", \"tp\": " << r.counts.true_pos << ", \"fp\": " << r.counts.false_pos << ", \"fn\": " << r.counts.false_neg
-      << ", \"tn\": " << r.counts.true_neg << ", \"precision\": " << r.counts.Precision()
-      << ", \"recall\": " << r.counts.Recall();
-    if (r.labels) j << ", \"labels\": " << r.labels << ", \"labels_found\": " << r.labels_found;
-    j << "}";
+nlohmann::ordered_json ReportJson(const TrainLegsReport& report, const TrainLegsOptions& o) {
+  using exporter::NumberG;
+  exporter::Json j;
+  j["trained_on"] = report.trained_on;
+  j["seed"] = o.seed;
+  j["trees"] = o.forest.num_trees;
+  j["negative_keep_fraction"] = NumberG(o.negative_keep_fraction);
+  j["min_confidence"] = NumberG(o.config.min_confidence);
+  j["train_seconds"] = NumberG(report.train_seconds);
+  j["model"] = o.out_model;
+  j["heldout"] = exporter::Json::array();
+  for (const HeldOutResult& r : report.results) {
+    exporter::Json h;
+    h["source"] = r.source;
+    h["train_pos"] = r.train_pos;
+    h["train_neg"] = r.train_neg;
+    h["test_pos"] = r.test_pos;
+    h["test_neg"] = r.test_neg;
+    h["tp"] = r.counts.true_pos;
+    h["fp"] = r.counts.false_pos;
+    h["fn"] = r.counts.false_neg;
+    h["tn"] = r.counts.true_neg;
+    h["precision"] = NumberG(r.counts.Precision());
+    h["recall"] = NumberG(r.counts.Recall());
+    if (r.labels) {  // real data only
+      h["labels"] = r.labels;
+      h["labels_found"] = r.labels_found;
+    }
+    j["heldout"].push_back(std::move(h));
   }
-  j << "\n  ]\n}\n";
-  return j.str();
+  return j;
 }
 
 }  // namespace mwf::perception

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,8 @@ struct TrainLegsReport {
 
 // Builds the data sets, trains, evaluates, saves model/report as asked. Throws on bad options or data.
 TrainLegsReport RunTrainLegs(const TrainLegsOptions& options);
-// The report as JSON text.
-std::string ReportJson(const TrainLegsReport& report, const TrainLegsOptions& options);
+// The report (--report FILE) as JSON: options, then one object per held-out source; doubles with 6
+// significant digits (bench/export/json_io.hpp).
+nlohmann::ordered_json ReportJson(const TrainLegsReport& report, const TrainLegsOptions& options);
 
 }  // namespace mwf::perception

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <sstream>
 
+#include "bench/export/json_io.hpp"
 #include "sim/scenario/geometry_query.hpp"
 
 namespace mwf::run {
@@ -26,11 +26,13 @@ double Stat::Std() const {
   return std::sqrt(std::max(0.0, sum_sq / static_cast<double>(n) - m * m));
 }
 
-std::string Stat::ToJson() const {
-  char b[200];
-  std::snprintf(b, sizeof b, "{\"mean\": %.6g, \"std\": %.6g, \"min\": %.6g, \"max\": %.6g, \"n\": %zu}", Mean(), Std(),
-                min, max, n);
-  return b;
+nlohmann::ordered_json Stat::ToJson() const {
+  using exporter::NumberG;
+  return {{"mean", NumberG(Mean())},
+          {"std", NumberG(Std())},
+          {"min", NumberG(min)},
+          {"max", NumberG(max)},
+          {"n", n}};
 }
 
 RunMetrics::RunMetrics(const world::Geometry& geometry, double length_m, double width_m)
@@ -174,46 +176,55 @@ void RunMetrics::Finish(const sim::GroundTruth& truth, bool route_completed, int
   follow_.route_completed = route_completed;
 }
 
-std::string RunMetrics::FilterJson() const {
-  std::ostringstream s;
-  s << "{\"precision\": " << filter_.Precision() << ", \"recall\": " << filter_.Recall()
-    << ", \"true_positives\": " << filter_.true_positives << ", \"false_positives\": " << filter_.false_positives
-    << ", \"false_negatives\": " << filter_.false_negatives << ", \"true_negatives\": " << filter_.true_negatives
-    << ", \"by_range\": [";
+nlohmann::ordered_json RunMetrics::FilterJson() const {
+  using exporter::NumberG;
+  nlohmann::ordered_json j;
+  j["precision"] = NumberG(filter_.Precision());
+  j["recall"] = NumberG(filter_.Recall());
+  j["true_positives"] = filter_.true_positives;
+  j["false_positives"] = filter_.false_positives;
+  j["false_negatives"] = filter_.false_negatives;
+  j["true_negatives"] = filter_.true_negatives;
+  nlohmann::ordered_json bands = nlohmann::ordered_json::array();
   for (std::size_t b = 0; b < kFilterRangeBandsM.size(); ++b) {
     const filter::FilterScore& f = filter_by_range_[b];
-    s << (b ? ", " : "") << "{\"from_m\": " << kFilterRangeBandsM[b] << ", \"to_m\": ";
-    if (b + 1 < kFilterRangeBandsM.size()) s << kFilterRangeBandsM[b + 1];
-    else s << "null";
-    s << ", \"person_points\": " << f.true_positives + f.false_negatives << ", \"precision\": " << f.Precision()
-      << ", \"recall\": " << f.Recall() << "}";
+    nlohmann::ordered_json band;
+    band["from_m"] = NumberG(kFilterRangeBandsM[b]);
+    band["to_m"] = b + 1 < kFilterRangeBandsM.size() ? NumberG(kFilterRangeBandsM[b + 1]) : nullptr;  // last: open
+    band["person_points"] = f.true_positives + f.false_negatives;
+    band["precision"] = NumberG(f.Precision());
+    band["recall"] = NumberG(f.Recall());
+    bands.push_back(std::move(band));
   }
-  s << "]}";
-  return s.str();
+  j["by_range"] = std::move(bands);
+  return j;
 }
 
-std::string RunMetrics::TrackingJson() const { return mot_.Result().ToJson(); }
+nlohmann::ordered_json RunMetrics::TrackingJson() const { return mot_.Result().ToJson(); }
 
-std::string RunMetrics::FollowJson(bool follow_enabled) const {
+nlohmann::ordered_json RunMetrics::FollowJson(bool follow_enabled) const {
+  using exporter::NumberG;
   const FollowMetrics& f = follow_;
-  std::ostringstream s;
-  s << "{\"follower\": " << (follow_enabled ? "true" : "false") << ", \"target_distance_m\": " << f.target_distance_m.ToJson()
-    << ", \"time_following_s\": " << f.time_following_s << ", \"time_target_lost_s\": " << f.time_target_lost_s
-    << ", \"reacquisitions\": " << f.reacquisitions << ", \"longest_leader_occlusion_s\": " << f.longest_leader_occlusion_s << ", \"wrong_person_switches\": " << f.wrong_person_switches
-    << ", \"path_length_m\": " << f.path_length_m << ", \"speed_mps\": " << f.speed_mps.ToJson()
-    << ", \"accel_mps2\": " << f.accel_mps2.ToJson() << ", \"jerk_mps3\": " << f.jerk_mps3.ToJson()
-    << ", \"yaw_rate_rps\": " << f.yaw_rate_rps.ToJson() << ", \"min_clearance_people_m\": " << f.min_clearance_people_m
-    << ", \"min_clearance_walls_m\": " << f.min_clearance_walls_m << ", \"collisions_static\": " << f.collisions_static
-    << ", \"collisions_people\": " << f.collisions_people << ", \"route_completed\": " << (f.route_completed ? "true" : "false")
-    << ", \"events\": [";
-  for (std::size_t i = 0; i < f.events.size(); ++i) {
-    std::string e = f.events[i];
-    std::string esc;
-    for (char c : e) esc += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    s << (i ? ", " : "") << "\"" << esc << "\"";
-  }
-  s << "]}";
-  return s.str();
+  nlohmann::ordered_json j;
+  j["follower"] = follow_enabled;
+  j["target_distance_m"] = f.target_distance_m.ToJson();
+  j["time_following_s"] = NumberG(f.time_following_s);
+  j["time_target_lost_s"] = NumberG(f.time_target_lost_s);
+  j["reacquisitions"] = f.reacquisitions;
+  j["longest_leader_occlusion_s"] = NumberG(f.longest_leader_occlusion_s);
+  j["wrong_person_switches"] = f.wrong_person_switches;
+  j["path_length_m"] = NumberG(f.path_length_m);
+  j["speed_mps"] = f.speed_mps.ToJson();
+  j["accel_mps2"] = f.accel_mps2.ToJson();
+  j["jerk_mps3"] = f.jerk_mps3.ToJson();
+  j["yaw_rate_rps"] = f.yaw_rate_rps.ToJson();
+  j["min_clearance_people_m"] = NumberG(f.min_clearance_people_m);
+  j["min_clearance_walls_m"] = NumberG(f.min_clearance_walls_m);
+  j["collisions_static"] = f.collisions_static;
+  j["collisions_people"] = f.collisions_people;
+  j["route_completed"] = f.route_completed;
+  j["events"] = f.events;
+  return j;
 }
 
 }  // namespace mwf::run

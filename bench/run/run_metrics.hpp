@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <array>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ struct Stat {
   void Add(double v);
   double Mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
   double Std() const;
-  std::string ToJson() const;  // {"mean":…, "std":…, "min":…, "max":…, "n":…}
+  nlohmann::ordered_json ToJson() const;  // {"mean":…, "std":…, "min":…, "max":…, "n":…}, 6 significant digits
 };
 
 struct FollowMetrics {
@@ -66,10 +67,11 @@ class RunMetrics {
   const std::array<filter::FilterScore, 4>& filter_by_range() const { return filter_by_range_; }
   const eval_tracking::ClearMotResult& mot() const { return mot_.Result(); }
   const FollowMetrics& follow() const { return follow_; }
-  // The JSON objects of metrics.json: "filter", "tracking", "following".
-  std::string FilterJson() const;
-  std::string TrackingJson() const;
-  std::string FollowJson(bool follow_enabled) const;
+  // The JSON objects of metrics.json: "filter", "tracking", "following" (doubles with 6 significant
+  // digits, as std::ostream printed them; bench/export/json_io.hpp).
+  nlohmann::ordered_json FilterJson() const;
+  nlohmann::ordered_json TrackingJson() const;
+  nlohmann::ordered_json FollowJson(bool follow_enabled) const;
 
  private:
   const world::Geometry& geometry_;

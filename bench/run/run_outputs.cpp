@@ -2,11 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "bench/eval/adnn.hpp"
 #include "bench/eval/geometry_map.hpp"
 #include "bench/eval/trajectory_error.hpp"
+#include "bench/export/json_io.hpp"
 #include "bench/export/map_io.hpp"
 #include "bench/export/trajectory_io.hpp"
 #include "bench/render/image.hpp"
@@ -42,21 +42,23 @@ std::string BeginRunFolder(const std::string& out_dir) {
 
 namespace {
 
-std::string StatsJson(const slam::SlamStats& s) {
-  std::ostringstream o;
-  o << "{";
-  for (std::size_t i = 0; i < s.values.size(); ++i) o << (i ? ", " : "") << "\"" << s.values[i].first << "\": " << s.values[i].second;
-  o << "}";
-  return o.str();
+using exporter::Json;
+using exporter::NumberG;
+
+Json StatsJson(const slam::SlamStats& s) {
+  Json o = Json::object();
+  for (const auto& [name, value] : s.values) o[name] = NumberG(value);
+  return o;
 }
 
-std::string PipelineJson(const pipeline::PipelineStats& p, const tracking::TrackerStats& t) {
-  std::ostringstream o;
-  o << "{\"scans\": " << p.scans << ", \"skipped_inconsistent\": " << p.skipped_inconsistent
-    << ", \"skipped_no_odometry\": " << p.skipped_no_odometry << ", \"skipped_time\": " << p.skipped_time
-    << ", \"beams_removed\": " << p.beams_removed << ", \"tracker_resets\": " << t.resets
-    << ", \"people_started\": " << t.people_started << "}";
-  return o.str();
+Json PipelineJson(const pipeline::PipelineStats& p, const tracking::TrackerStats& t) {
+  return {{"scans", p.scans},
+          {"skipped_inconsistent", p.skipped_inconsistent},
+          {"skipped_no_odometry", p.skipped_no_odometry},
+          {"skipped_time", p.skipped_time},
+          {"beams_removed", p.beams_removed},
+          {"tracker_resets", t.resets},
+          {"people_started", t.people_started}};
 }
 
 }  // namespace
@@ -70,10 +72,14 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
     std::ofstream(dir + "run.yaml") << "# mwf run: resolved configuration (rerun: mwf run SCENARIO with these options)\n"
                                     << e.c_str() << "\n";
   }
-  std::ostringstream m;
-  m << "{\n  \"scenario\": \"" << run.scenario.name << "\", \"seed\": " << run.seed << ", \"slam\": \"" << run.options.slam
-    << "\", \"filter_enabled\": " << (run.options.filter ? "true" : "false") << ", \"drive\": \""
-    << (run.follow_enabled ? "follow" : "scripted") << "\",\n  \"termination\": \"" << result.termination << "\",\n";
+  // metrics.json (README.md "Outputs of a run"), its keys in the order they are set here.
+  Json m;
+  m["scenario"] = run.scenario.name;
+  m["seed"] = run.seed;
+  m["slam"] = run.options.slam;
+  m["filter_enabled"] = run.options.filter;
+  m["drive"] = run.follow_enabled ? "follow" : "scripted";
+  m["termination"] = result.termination;
 
   slam::Slam* slam = result.pipeline->slam();
   if (slam) {
@@ -95,7 +101,8 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
       // A short run: the back end has not mapped a wall yet (the graph back end's cells need a few
       // hits to pass the occupied threshold). No map metric, but the run's other results stand.
       sum.map_note = "the SLAM map has no occupied cells yet (the run is too short for the back end to map a wall)";
-      m << "  \"adnn_exact\": null, \"adnn_note\": \"" << sum.map_note << "\",\n";
+      m["adnn_exact"] = nullptr;
+      m["adnn_note"] = sum.map_note;
     } else {
       // The SLAM map frame is the odometry frame, which starts at the robot's true start pose: that
       // pose is the natural ICP start besides PCA's guesses (near-square rooms have ambiguous axes).
@@ -104,14 +111,15 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
       const eval::AdnnResult a = eval::ComputeAdnn(exact, est, ac);
       sum.adnn_exact_cm = a.gt_to_est_m * 100.0;
       sum.adnn_exact_rev_cm = a.est_to_gt_m * 100.0;
-      m << "  \"adnn_exact\": " << eval::AdnnToJson(a) << ",\n";
+      m["adnn_exact"] = eval::AdnnToJson(a);
       overlay_tf = a.est_to_gt;
       if (!run.options.gt_map_yaml.empty()) {
         gt_map = exporter::LoadMap(run.options.gt_map_yaml);
         const eval::AdnnResult g = eval::ComputeAdnn(gt_map, est);
         sum.adnn_gt_cm = g.gt_to_est_m * 100.0;
         sum.adnn_gt_rev_cm = g.est_to_gt_m * 100.0;
-        m << "  \"adnn_no_people\": " << eval::AdnnToJson(g) << ", \"gt_map\": \"" << run.options.gt_map_yaml << "\",\n";
+        m["adnn_no_people"] = eval::AdnnToJson(g);
+        m["gt_map"] = run.options.gt_map_yaml;
         overlay_gt = &gt_map;
         overlay_tf = g.est_to_gt;
       }
@@ -122,14 +130,14 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
       tc.max_dt_s = 1e-3;
       const eval::TrajectoryError te = eval::ComputeTrajectoryError(result.truth_in_map, traj, tc);
       sum.ate_rmse_m = te.ate_rmse_m;
-      m << "  \"trajectory\": " << eval::TrajectoryErrorToJson(te) << ",\n";
+      m["trajectory"] = eval::TrajectoryErrorToJson(te);
       if (result.odom_in_map.size() >= 2) {
         const eval::TrajectoryError to = eval::ComputeTrajectoryError(result.truth_in_map, result.odom_in_map, tc);
         sum.odom_ate_rmse_m = to.ate_rmse_m;
-        m << "  \"odometry_trajectory\": " << eval::TrajectoryErrorToJson(to) << ",\n";
+        m["odometry_trajectory"] = eval::TrajectoryErrorToJson(to);
       }
     }
-    m << "  \"slam_stats\": " << StatsJson(slam->Stats()) << ",\n";
+    m["slam_stats"] = StatsJson(slam->Stats());
     if (run.options.write_images) {
       std::vector<Pose2> path;
       for (const auto& p : traj) path.push_back(p.pose);
@@ -145,16 +153,19 @@ RunSummary FinishRunFolder(const ResolvedRun& run, const RunResult& result, cons
   sum.follow_distance_mean_m = rm.follow().target_distance_m.Mean();
   sum.follow_distance_std_m = rm.follow().target_distance_m.Std();
   sum.real_time_factor = result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0;
-  m << "  \"filter\": " << rm.FilterJson() << ",\n  \"tracking\": " << rm.TrackingJson() << ",\n  \"following\": "
-    << rm.FollowJson(run.follow_enabled) << ",\n  \"pipeline\": "
-    << PipelineJson(result.pipeline->stats(), result.pipeline->tracker().Stats()) << ",\n  \"timing\": {\"sim_time_s\": "
-    << result.sim_time_s << ", \"wall_time_s\": " << result.wall_time_s << ", \"real_time_factor\": " << sum.real_time_factor
-    << ", \"slam_finish_s\": " << result.slam_finish_s
-    << ", \"slam_processed_updates\": " << result.slam_timing.processed_updates
-    << ", \"slam_mean_processed_update_ms\": " << result.slam_timing.MeanProcessedMs()
-    << ", \"slam_max_processed_update_ms\": " << 1e3 * result.slam_timing.processed_max_s
-    << ", \"peak_resident_mb\": " << PeakResidentMb() << "}\n}\n";
-  std::ofstream(dir + "metrics.json") << m.str();
+  m["filter"] = rm.FilterJson();
+  m["tracking"] = rm.TrackingJson();
+  m["following"] = rm.FollowJson(run.follow_enabled);
+  m["pipeline"] = PipelineJson(result.pipeline->stats(), result.pipeline->tracker().Stats());
+  m["timing"] = {{"sim_time_s", NumberG(result.sim_time_s)},
+                 {"wall_time_s", NumberG(result.wall_time_s)},
+                 {"real_time_factor", NumberG(sum.real_time_factor)},
+                 {"slam_finish_s", NumberG(result.slam_finish_s)},
+                 {"slam_processed_updates", result.slam_timing.processed_updates},
+                 {"slam_mean_processed_update_ms", NumberG(result.slam_timing.MeanProcessedMs())},
+                 {"slam_max_processed_update_ms", NumberG(1e3 * result.slam_timing.processed_max_s)},
+                 {"peak_resident_mb", NumberG(PeakResidentMb())}};
+  exporter::WriteJsonFile(dir + "metrics.json", m);
 
   // Into place: replace an earlier result only now that everything is written.
   std::error_code ec;

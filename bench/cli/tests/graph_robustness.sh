@@ -26,16 +26,17 @@ bad "submaps.resolution_m = 1e+300" slam "$work/one_scan.log" --slam graph --res
 # Odometry jumping 1e9 m between two scans.
 printf 'FLASER 3 1.1 1.2 1.3 0 0 0 0 0 0 1\nFLASER 3 1.1 1.2 1.3 0 0 0 1e9 0 0 2\n' > "$work/jump.log"
 out=$("$mwf" slam "$work/jump.log" --slam graph --out "$work/jump" 2>&1) || { echo "FAIL: jump log: $out"; exit 1; }
-grep -q '"odom_jumps": 1' "$work/jump/metrics.json" || { echo "FAIL: jump not counted: $(cat "$work/jump/metrics.json")"; exit 1; }
-grep -q '"peak_resident_mb": [1-9]' "$work/jump/metrics.json" || { echo "FAIL: no peak memory in mwf slam's metrics"; exit 1; }
+check=$(dirname "$0")/json_check.py
+python3 "$check" "$work/jump/metrics.json" 'm["odom_jumps"] == 1' 'm["peak_resident_mb"] >= 1' ||
+  { echo "FAIL: jump not counted or no peak memory in mwf slam's metrics"; exit 1; }
 # A 2 s run of a shipped scenario: the graph back end's first hits are below the occupied threshold.
 sed -e "s|^world: \.\./|world: $src/worlds/|" -e 's/^duration_s: .*/duration_s: 2/' \
   "$src/worlds/scenarios/meeting_room_no_people.yaml" > "$work/short.yaml"
 out=$("$mwf" run "$work/short.yaml" --slam graph --no-bag --no-images --out "$work/short" 2>&1) ||
   { echo "FAIL: short run: $out"; exit 1; }
 echo "$out" | grep -q "map ADNN: not computed, the SLAM map has no occupied cells yet" || { echo "FAIL: no note: $out"; exit 1; }
-grep -q '"adnn_note"' "$work/short/metrics.json" || { echo "FAIL: no adnn_note in metrics.json"; exit 1; }
-grep -q '"peak_resident_mb": [1-9]' "$work/short/metrics.json" || { echo "FAIL: no peak memory in mwf run's metrics"; exit 1; }
-grep -q '"grid_memory_mb": [0-9]' "$work/short/metrics.json" || { echo "FAIL: no grid memory in the graph's stats"; exit 1; }
+python3 "$check" "$work/short/metrics.json" 'm["adnn_exact"] is None and m["adnn_note"]' \
+  'm["timing"]["peak_resident_mb"] >= 1' 'm["slam_stats"]["grid_memory_mb"] >= 0' ||
+  { echo "FAIL: no adnn_note, peak memory of mwf run or grid memory of the graph in metrics.json"; exit 1; }
 [ -s "$work/short/trajectory.tum" ] && [ ! -e "$work/short.partial" ] || { echo "FAIL: run folder not finished"; exit 1; }
 echo ok

@@ -16,8 +16,8 @@ printf 'temporal_update_s: 0.5\ngrid: {resolution_m: 0.05}\n' > "$work/stationar
 out=$("$mwf" slam "$bag" --stationary --filter on --config "$work/stationary.yaml" --out "$work/stationary" 2>&1) ||
   { echo "FAIL: --stationary run: $out"; exit 1; }
 echo "$out"
-grep -q '"processed_scans": 211' "$work/stationary/metrics.json" || { echo "FAIL: expected 211 processed scans"; exit 1; }
-grep -q '"people_started": [1-9]' "$work/stationary/metrics.json" || { echo "FAIL: no person tracked"; exit 1; }
+python3 "$(dirname "$0")/json_check.py" "$work/stationary/metrics.json" 'm["processed_scans"] == 211' \
+  'm["pipeline"]["people_started"] >= 1' || { echo "FAIL: expected 211 processed scans and a person tracked"; exit 1; }
 [ -s "$work/stationary/map.pgm" ] || { echo "FAIL: no map written"; exit 1; }
 # --set: a bad value or a section the run does not have stops before the bag is read, naming the
 # argument; over --config, a wider ζ removes more beams than the default 0.35 m.
@@ -28,7 +28,9 @@ out=$("$mwf" slam "$bag" --stationary --set filter.zeta_m=0.5 --out "$work/bad" 
 echo "$out" | grep -q "the people tracker and filter are off; add --filter on" || { echo "FAIL: unclear error: $out"; exit 1; }
 out=$("$mwf" slam "$bag" --stationary --filter on --config "$work/stationary.yaml" --set filter.zeta_m=0.5 --set rbpf.particles=20 \
       --out "$work/wide" 2>&1) || { echo "FAIL: --set run: $out"; exit 1; }
-removed() { grep -o '"beams_removed": [0-9]*' "$1/metrics.json" | grep -o '[0-9]*$'; }
-[ "$(removed "$work/wide")" -gt "$(removed "$work/stationary")" ] ||
-  { echo "FAIL: zeta 0.5 removed $(removed "$work/wide") beams, not more than $(removed "$work/stationary") at 0.35"; exit 1; }
+python3 - "$work/wide/metrics.json" "$work/stationary/metrics.json" <<'PY' || exit 1
+import json, sys
+wide, narrow = (json.load(open(p))["pipeline"]["beams_removed"] for p in sys.argv[1:])
+assert wide > narrow, f"FAIL: zeta 0.5 removed {wide} beams, not more than {narrow} at 0.35"
+PY
 echo "ok"

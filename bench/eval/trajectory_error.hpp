@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,7 @@ TrajectoryError ComputeTrajectoryError(const std::vector<StampedPose>& ref, cons
 // ComputeTrajectoryError's ate_rmse_m with rigid alignment). Throws std::invalid_argument when the
 // lengths differ or fewer than 2 poses are given.
 double AlignedAteRmse(const std::vector<Pose2>& ref, const std::vector<Pose2>& est);
-// One JSON object (no trailing newline) with ate.py's key names.
-std::string TrajectoryErrorToJson(const TrajectoryError& e);
+// One JSON object with ate.py's key names; lengths and angles with 6 decimals (bench/export/json_io.hpp).
+nlohmann::ordered_json TrajectoryErrorToJson(const TrajectoryError& e);
 
 }  // namespace mwf::eval

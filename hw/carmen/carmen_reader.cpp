@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -83,32 +85,107 @@ struct Geometry {
   double angle_min = 0.0, angle_increment = 0.0;
 };
 
+// A PARAM value and its 1-based line (the last PARAM of that name: the one CarmenLog::Param gives).
+struct ParamAt {
+  std::string value;
+  std::size_t line = 0;
+};
+
+// v with `digits` significant digits (for notes and spreads); rounding noise below 1e-9 shows as 0.
+std::string Approx(double v, int digits = 6) {
+  if (std::abs(v) < 1e-9) v = 0.0;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+// The unit rule for an angle of unstated unit (top of carmen_log.hpp): radians when 0 < v <= 2 pi +
+// 0.001, degrees when 7 < v <= 360; nullopt otherwise. *degrees says which.
+std::optional<double> AngleOfUnstatedUnit(double v, bool* degrees) {
+  if (v > 0.0 && v <= 2.0 * M_PI + 1e-3) {
+    *degrees = false;
+    return v;
+  }
+  if (v > 7.0 && v <= 360.0 + 1e-6) {
+    *degrees = true;
+    return v * kDeg;
+  }
+  return std::nullopt;
+}
+
+// Why `v` fits neither reading, for the error message.
+std::string WhyNoUnit(double v) {
+  if (!(v > 0.0)) return "not a positive angle";
+  if (v <= 7.0) return "above 2 pi as radians and below 7 as degrees (no scanner has that field of view)";
+  return "above 360 degrees";
+}
+
 std::optional<double> NumParam(const CarmenLog& log, std::string_view name) {
   auto v = log.Param(name);
   if (!v) return std::nullopt;
   return ParseDouble(*v);
 }
 
-Geometry FlaserGeometry(const Line& l, std::size_t n, const CarmenLog& log, const CarmenReadOptions& opt) {
+// The PARAMs the FLASER beam geometry may use (gathered after the PARAM pass).
+struct GeometryParams {
+  std::optional<ParamAt> fov, resolution;
+  std::optional<double> mwf_beams, mwf_angle_min, mwf_increment;
+};
+
+// Beam geometry of an n-beam FLASER line by the rule at the top of carmen_log.hpp; *note gets how it
+// was obtained. Errors name the PARAM line (and this FLASER line for the resolution).
+Geometry FlaserGeometry(const Line& l, std::size_t n, const GeometryParams& gp, const CarmenReadOptions& opt,
+                        std::string* note) {
+  const auto param_error = [&](const ParamAt& p, const std::string& param, const std::string& what) {
+    throw CarmenError(l.name + ":" + std::to_string(p.line) + ": PARAM " + param + " '" + p.value +
+                      "' (read for the FLASER line " + std::to_string(l.number) + "): " + what);
+  };
   if (opt.fov_rad) {
     auto [a, inc] = FlaserBeamGeometry(n, opt.fov_rad);
+    *note = "field of view " + Approx(*opt.fov_rad) + " rad from CarmenReadOptions::fov_rad (the log's PARAMs not read)";
     return {a, inc};
   }
-  const auto beams = NumParam(log, "mwf_laser_beams");
-  const auto amin = NumParam(log, "mwf_laser_angle_min_rad");
-  const auto ainc = NumParam(log, "mwf_laser_angle_increment_rad");
-  if (beams && amin && ainc && *beams == static_cast<double>(n)) return {*amin, *ainc};
+  if (gp.mwf_beams && gp.mwf_angle_min && gp.mwf_increment && *gp.mwf_beams == static_cast<double>(n)) {
+    *note = "PARAM mwf_laser_angle_min_rad / mwf_laser_angle_increment_rad (exact, radians)";
+    return {*gp.mwf_angle_min, *gp.mwf_increment};
+  }
   std::optional<double> fov;
-  if (auto f = NumParam(log, "laser_front_laser_fov")) {
-    if (!(*f > 0.0 && *f <= 360.0))
-      l.Fail("FLASER: PARAM laser_front_laser_fov: expected degrees in (0, 360], found " + std::to_string(*f));
-    fov = *f * kDeg;
+  if (gp.fov) {
+    const auto v = ParseDouble(gp.fov->value);
+    bool degrees = false;
+    if (v) fov = AngleOfUnstatedUnit(*v, &degrees);
+    if (!fov) {
+      param_error(*gp.fov, "laser_front_laser_fov",
+                  "expected a field of view in radians (0 < v <= 2 pi) or degrees (7 < v <= 360), found " +
+                      (v ? WhyNoUnit(*v) : std::string("not a number")));
+    }
+    *note = "laser_front_laser_fov " + gp.fov->value + " read as " + (degrees ? "degrees" : "radians") + " (" +
+            Approx(*fov / kDeg) + "°)";
+  } else {
+    *note = "no laser_front_laser_fov PARAM: " + Approx(-2.0 * FlaserBeamGeometry(n).first / kDeg) +
+            "° by the beam count (" + std::to_string(n) + " beams)";
   }
   auto [a, inc] = FlaserBeamGeometry(n, fov);
-  if (auto r = NumParam(log, "laser_front_laser_resolution"); r && *r > 0) {
-    if (!(*r <= 360.0))
-      l.Fail("FLASER: PARAM laser_front_laser_resolution: expected degrees in (0, 360], found " + std::to_string(*r));
-    inc = *r * kDeg;
+  if (gp.resolution) {
+    const auto r = ParseDouble(gp.resolution->value);
+    if (!r) param_error(*gp.resolution, "laser_front_laser_resolution", "expected a number");
+    const std::size_t spans = n % 2 == 1 ? n - 1 : n;  // increments between the first and last beam
+    if (*r <= 0.0 || spans == 0) {
+      *note += "; laser_front_laser_resolution " + gp.resolution->value + " not used (" +
+               (spans == 0 ? "single-beam scans" : "not positive") + ")";
+    } else {
+      const double span = *r * static_cast<double>(spans);
+      bool degrees = false;
+      if (!AngleOfUnstatedUnit(span, &degrees)) {
+        param_error(*gp.resolution, "laser_front_laser_resolution",
+                    "its " + std::to_string(n) + " beams would span " + Approx(span) + ", " + WhyNoUnit(span) +
+                        "; expected a span in radians (<= 2 pi) or degrees (7 .. 360]");
+      }
+      inc = degrees ? *r * kDeg : *r;
+      *note += "; laser_front_laser_resolution " + gp.resolution->value + " read as " +
+               (degrees ? "degrees" : "radians") + " (" + Approx(inc / kDeg) + "°: " + std::to_string(n) +
+               " beams span " + Approx(inc * static_cast<double>(spans) / kDeg) + "°)";
+    }
   }
   return {a, inc};
 }
@@ -193,7 +270,7 @@ void UseRawLasers(CarmenLog& log, std::vector<LaserRecord> raw) {
 }
 
 void ParseLine(const Line& l, CarmenLog& log, std::vector<LaserRecord>& raw, const CarmenReadOptions& opt,
-               double default_max) {
+               const GeometryParams& gp, double default_max) {
   const std::string_view kw = l.tok[0];
   if (kw == "FLASER") {
     l.Need(2, "FLASER n r1..rn x y theta odom_x odom_y odom_theta timestamp [host logger_timestamp]");
@@ -206,7 +283,9 @@ void ParseLine(const Line& l, CarmenLog& log, std::vector<LaserRecord>& raw, con
     const std::size_t p = 2 + n;
     rec.laser_pose = {l.Num(p, "x"), l.Num(p + 1, "y"), l.Num(p + 2, "theta")};
     rec.odom_pose = {l.Num(p + 3, "odom_x"), l.Num(p + 4, "odom_y"), l.Num(p + 5, "odom_theta")};
-    const Geometry g = FlaserGeometry(l, n, log, opt);
+    std::string note;
+    const Geometry g = FlaserGeometry(l, n, gp, opt, &note);
+    if (log.fov_note.empty()) log.fov_note = note;
     FillScan(rec.scan, g.angle_min, g.angle_increment, default_max, l.Stamp(p + 6, "timestamp"));
     l.Tail(p + 7, &rec.logger_timestamp_s, &rec.host);
     log.lasers.push_back(std::move(rec));
@@ -242,10 +321,110 @@ void ParseLine(const Line& l, CarmenLog& log, std::vector<LaserRecord>& raw, con
     rec.odometry.stamp_s = l.Stamp(7, "timestamp");
     l.Tail(8, &rec.logger_timestamp_s, &rec.host);
     log.odometry.push_back(std::move(rec));
+  } else if (kw == "TRUEPOS") {
+    l.Need(8, "TRUEPOS true_x true_y true_theta odom_x odom_y odom_theta timestamp [host logger_timestamp]");
+    TruePoseRecord rec;
+    rec.line = l.number;
+    rec.true_pose = {l.Num(1, "true_x"), l.Num(2, "true_y"), l.Num(3, "true_theta")};
+    rec.odom_pose = {l.Num(4, "odom_x"), l.Num(5, "odom_y"), l.Num(6, "odom_theta")};
+    rec.stamp_s = l.Stamp(7, "timestamp");
+    l.Tail(8, &rec.logger_timestamp_s, &rec.host);
+    log.true_poses.push_back(std::move(rec));
   } else if (kw == "NEFF") {
     ++log.neff_lines;
   } else {
     ++log.unknown_lines;
+  }
+}
+
+// The scans' laser pose relative to their odometry (FLASER) or robot (ROBOTLASER1) pose.
+struct ScanMount {
+  std::size_t scans = 0;    // scans with finite poses
+  Pose2 mean;               // of pose^-1 * laser pose
+  double max_position_m = 0.0, max_heading_rad = 0.0;  // largest deviation from the first scan's
+  bool Constant() const { return max_position_m <= 1e-3 && max_heading_rad <= 1e-3; }
+};
+
+bool Finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+ScanMount MeasureScanMount(const std::vector<LaserRecord>& lasers) {
+  ScanMount m;
+  Pose2 first;
+  double sx = 0.0, sy = 0.0, sth = 0.0;
+  for (const LaserRecord& r : lasers) {
+    if (!Finite(r.laser_pose) || !Finite(r.odom_pose)) continue;
+    const bool same = r.odom_pose.x == r.laser_pose.x && r.odom_pose.y == r.laser_pose.y &&
+                      r.odom_pose.theta == r.laser_pose.theta;
+    const Pose2 d = same ? Pose2{} : Between(r.odom_pose, r.laser_pose);  // equal triples: exactly no offset
+    if (m.scans == 0) first = d;
+    const double dth = WrapAngle(d.theta - first.theta);
+    m.max_position_m = std::max(m.max_position_m, std::hypot(d.x - first.x, d.y - first.y));
+    m.max_heading_rad = std::max(m.max_heading_rad, std::abs(dth));
+    sx += d.x;
+    sy += d.y;
+    sth += dth;
+    ++m.scans;
+  }
+  if (m.scans > 0) {
+    const double k = static_cast<double>(m.scans);
+    m.mean = {sx / k, sy / k, WrapAngle(first.theta + sth / k)};
+  }
+  return m;
+}
+
+std::string PoseText(const Pose2& p) {
+  char buf[96];
+  const auto clean = [](double v) { return std::abs(v) < 1e-9 ? 0.0 : v; };
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", clean(p.x), clean(p.y), clean(p.theta));
+  return buf;
+}
+
+// The mount rule at the top of carmen_log.hpp. `which` names the scan lines ("FLASER laser pose vs
+// odometry pose"); `find` gives a PARAM with its line.
+void DeriveLaserInBase(CarmenLog& log, const std::string& name, const std::string& which,
+                       const std::function<std::optional<ParamAt>(std::string_view)>& find) {
+  const ScanMount m = MeasureScanMount(log.lasers);
+  const std::string scans = std::to_string(m.scans) + (m.scans == 1 ? " scan" : " scans");
+  const std::string spread = "varies by up to " + Approx(m.max_position_m, 3) + " m and " +
+                             Approx(m.max_heading_rad, 3) + " rad over " + scans;
+  static constexpr const char* kNames[3] = {"robot_frontlaser_offset", "robot_frontlaser_side_offset",
+                                            "robot_frontlaser_angular_offset"};
+  double v[3] = {0.0, 0.0, 0.0};
+  std::string stated;
+  for (int i = 0; i < 3; ++i) {
+    const auto p = find(kNames[i]);
+    if (!p) continue;
+    const auto x = ParseDouble(p->value);
+    if (!x || !std::isfinite(*x)) {
+      throw CarmenError(name + ":" + std::to_string(p->line) + ": PARAM " + kNames[i] + " '" + p->value +
+                        "': expected a number (" + (i < 2 ? "metres" : "radians") + ")");
+    }
+    v[i] = *x;
+    stated += (stated.empty() ? "PARAM " : ", ") + std::string(kNames[i]) + " " + p->value;
+  }
+  if (!stated.empty()) {
+    const Pose2 param{v[0], v[1], v[2]};
+    log.laser_in_base = param;
+    log.laser_in_base_source = stated;
+    if (m.scans == 0) return;
+    if (!m.Constant()) {
+      log.laser_in_base_source += "; the " + which + " " + spread;
+    } else if (std::hypot(m.mean.x - param.x, m.mean.y - param.y) <= 1e-3 &&
+               std::abs(WrapAngle(m.mean.theta - param.theta)) <= 1e-3) {
+      log.laser_in_base_source += "; the " + which + " agrees (" + scans + ")";
+    } else {
+      log.laser_in_base_source += "; the " + which + " differs: " + PoseText(m.mean) + " in all " + scans +
+                                  " (the PARAM is used)";
+    }
+    return;
+  }
+  if (m.scans == 0) {
+    log.laser_in_base_source = "not stated: no PARAM robot_frontlaser_offset and no scan with a laser pose";
+  } else if (m.Constant()) {
+    log.laser_in_base = m.mean;
+    log.laser_in_base_source = which + " (constant over " + scans + ")";
+  } else {
+    log.laser_in_base_source = "not stated: no PARAM robot_frontlaser_offset, and the " + which + " " + spread;
   }
 }
 
@@ -276,6 +455,7 @@ CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const C
     lines.emplace_back(++number, text.substr(pos, end - pos));
     pos = end + 1;
   }
+  std::vector<std::size_t> param_lines;  // line of each log.params entry
   for (const auto& [num, raw] : lines) {
     const auto tok = Tokens(raw);
     if (tok.empty() || tok[0] != "PARAM") continue;
@@ -286,7 +466,20 @@ CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const C
       continue;
     }
     log.params.emplace_back(std::string(tok[1]), std::string(tok[2]));
+    param_lines.push_back(num);
   }
+  const auto find = [&](std::string_view param) -> std::optional<ParamAt> {
+    for (std::size_t i = log.params.size(); i-- > 0;) {
+      if (log.params[i].first == param) return ParamAt{log.params[i].second, param_lines[i]};
+    }
+    return std::nullopt;
+  };
+  GeometryParams gp;
+  gp.fov = find("laser_front_laser_fov");
+  gp.resolution = find("laser_front_laser_resolution");
+  gp.mwf_beams = NumParam(log, "mwf_laser_beams");
+  gp.mwf_angle_min = NumParam(log, "mwf_laser_angle_min_rad");
+  gp.mwf_increment = NumParam(log, "mwf_laser_angle_increment_rad");
   double default_max = 80.0;
   bool limit_given = true;
   if (options.max_range_m) {
@@ -298,6 +491,7 @@ CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const C
   }
   // Pass 2: everything else.
   std::vector<LaserRecord> raw;  // RAWLASERk scans
+  std::size_t flaser_lines = 0, robotlaser_lines = 0;
   for (const auto& [num, text_line] : lines) {
     Line l{name, num, Tokens(text_line)};
     if (l.tok.empty() || l.tok[0][0] == '#') {
@@ -312,7 +506,9 @@ CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const C
       continue;
     }
     try {
-      ParseLine(l, log, raw, options, default_max);
+      ParseLine(l, log, raw, options, gp, default_max);
+      flaser_lines += l.tok[0] == "FLASER";
+      robotlaser_lines += l.tok[0] == "ROBOTLASER1";
     } catch (const CarmenError& e) {
       if (!options.skip_bad_lines) throw;
       ++log.bad_lines;
@@ -321,6 +517,14 @@ CarmenLog ParseCarmenLog(std::string_view text, const std::string& name, const C
   }
   UseRawLasers(log, std::move(raw));
   if (!limit_given) DetectSaturation(log, default_max);
+  const std::string which = robotlaser_lines == 0 ? "FLASER laser pose vs odometry pose"
+                            : flaser_lines == 0   ? "ROBOTLASER1 laser pose vs robot pose"
+                                                  : "FLASER / ROBOTLASER1 laser pose vs odometry / robot pose";
+  DeriveLaserInBase(log, name, which, find);
+  if (log.fov_note.empty() && !log.lasers.empty()) {
+    log.fov_note = flaser_lines + robotlaser_lines > 0 ? "ROBOTLASER1 lines state their start angle, fov and resolution (radians)"
+                                                       : "RAWLASER lines state their start angle, fov and resolution (radians)";
+  }
   return log;
 }
 

@@ -207,9 +207,11 @@ TEST(CarmenErrors, BadLinesNamedByLine) {
   ExpectError("RAWLASER1 0 -1.5 3.0 0.75 30 0.01 0 2 1 2 0 nan\n", "bad.log:1: RAWLASER1: expected a finite timestamp");
   ExpectError("FLASER 2 1 2 0 0 0 0 0 0 5 host -inf\n", "bad.log:1: FLASER: expected a finite logger timestamp");
   ExpectError("PARAM laser_front_laser_fov 1e308\nFLASER 2 1 2 0 0 0 0 0 0 5\n",
-              "bad.log:2: FLASER: PARAM laser_front_laser_fov: expected degrees in (0, 360]");
+              "bad.log:1: PARAM laser_front_laser_fov '1e308' (read for the FLASER line 2): expected a field of "
+              "view in radians (0 < v <= 2 pi) or degrees (7 < v <= 360), found above 360 degrees");
   ExpectError("PARAM laser_front_laser_fov -180\nFLASER 2 1 2 0 0 0 0 0 0 5\n",
-              "bad.log:2: FLASER: PARAM laser_front_laser_fov: expected degrees in (0, 360]");
+              "bad.log:1: PARAM laser_front_laser_fov '-180' (read for the FLASER line 2): expected a field of "
+              "view in radians (0 < v <= 2 pi) or degrees (7 < v <= 360), found not a positive angle");
 }
 
 TEST(CarmenErrors, SkipBadLinesCountsThem) {

@@ -1,5 +1,6 @@
 // CARMEN log writer: PARAM, FLASER and ODOM lines (the subset GMapping's log reader and other classic
-// SLAM tools read), numbers in shortest round-trip form.
+// SLAM tools read) and TRUEPOS lines (CARMEN's simulator ground truth), numbers in shortest round-trip
+// form.
 #include <zlib.h>
 
 #include <cerrno>
@@ -38,7 +39,7 @@ CarmenWriter::CarmenWriter(const std::string& path, CarmenWriteOptions options) 
     file_ = std::fopen(path.c_str(), "w");
     if (file_ == nullptr) throw CarmenError(path + ": cannot create CARMEN log: " + std::strerror(errno));
   }
-  PutLine("# CARMEN log written by mwf; message formats: PARAM ODOM FLASER");
+  PutLine("# CARMEN log written by mwf; message formats: PARAM ODOM FLASER TRUEPOS");
 }
 
 CarmenWriter::~CarmenWriter() {
@@ -120,6 +121,22 @@ void CarmenWriter::WriteOdometry(const Odometry& odom, double accel) {
   }
   line += " " + options_.host + " " + Num(odom.stamp_s);
   PutLine(line);
+}
+
+void CarmenWriter::WriteTruePose(double stamp_s, const Pose2& true_pose, const Pose2& odom_pose) {
+  std::string line = "TRUEPOS";
+  for (double v : {true_pose.x, true_pose.y, true_pose.theta, odom_pose.x, odom_pose.y, odom_pose.theta, stamp_s}) {
+    line += ' ';
+    AppendNumber(line, v);
+  }
+  line += " " + options_.host + " " + Num(stamp_s);
+  PutLine(line);
+}
+
+void CarmenWriter::WriteLaserInBase(const Pose2& laser_in_base) {
+  WriteParam("robot_frontlaser_offset", Num(laser_in_base.x));
+  WriteParam("robot_frontlaser_side_offset", Num(laser_in_base.y));
+  WriteParam("robot_frontlaser_angular_offset", Num(laser_in_base.theta));
 }
 
 void CarmenWriter::Close() {

@@ -76,6 +76,41 @@ TEST(RealCarmenLogOptions, AcesMaxRangeOverride) {
   EXPECT_GT(detected.lasers.front().scan.range_max, 49.999);
 }
 
+// What the Radish logs state about their laser: all three give PARAM robot_frontlaser_offset (intel
+// and aces 0.0, freiburg-101 -0.04 although its FLASER laser and odometry triples are equal in every
+// scan: the corrected logs repeat one pose); only freiburg-101 gives a beam PARAM (resolution 0.5°).
+TEST(RealCarmenLogLaser, MountAndUnitsAsStated) {
+  struct Case {
+    const char* file;
+    double offset;
+    const char* source;
+    const char* fov_note;
+  };
+  const Case cases[] = {
+      {"intel-corrected.log.gz", 0.0, "PARAM robot_frontlaser_offset 0.0; the FLASER laser pose vs odometry pose agrees (910 scans)",
+       "no laser_front_laser_fov PARAM: 180° by the beam count (180 beams)"},
+      {"aces-corrected.log.gz", 0.0, "PARAM robot_frontlaser_offset 0.0; the FLASER laser pose vs odometry pose agrees (440 scans)",
+       "no laser_front_laser_fov PARAM: 180° by the beam count (180 beams)"},
+      {"freiburg-101-corrected.log.gz", -0.04,
+       "PARAM robot_frontlaser_offset -0.04; the FLASER laser pose vs odometry pose differs: (0, 0, 0) in all 292 "
+       "scans (the PARAM is used)",
+       "no laser_front_laser_fov PARAM: 180° by the beam count (360 beams); laser_front_laser_resolution 0.5 read as "
+       "degrees (0.5°: 360 beams span 180°)"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = std::string(MWF_SHARED_DIR "/data/carmen/") + c.file;
+    if (!fs::exists(path)) GTEST_SKIP() << "../shared/data absent: " << path << " not found";
+    const CarmenLog log = ReadCarmenLog(path);
+    ASSERT_TRUE(log.laser_in_base.has_value()) << c.file;
+    EXPECT_EQ(log.laser_in_base->x, c.offset) << c.file;
+    EXPECT_EQ(log.laser_in_base->y, 0.0) << c.file;
+    EXPECT_EQ(log.laser_in_base->theta, 0.0) << c.file;
+    EXPECT_EQ(log.laser_in_base_source, c.source);
+    EXPECT_EQ(log.fov_note, c.fov_note);
+    EXPECT_TRUE(log.true_poses.empty()) << c.file;
+  }
+}
+
 // intel re-written by CarmenWriter and read back: same scans (valid beams bit-exact), poses, odometry.
 TEST(RealCarmenLogRoundTrip, IntelWriteRead) {
   const std::string path = MWF_SHARED_DIR "/data/carmen/intel-corrected.log.gz";

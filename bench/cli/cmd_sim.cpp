@@ -1,6 +1,6 @@
 // `mwf sim SCENARIO [--seed N] [--out DIR]`: simulates a scenario with the robot on its scripted
 // route and writes a run folder: run.yaml (resolved configuration and output summary), log.bag
-// (ROS 1), log.carmen + log_541.carmen (CARMEN FLASER/ODOM, full and 0.5° resolution) and
+// (ROS 1), log.carmen + log_541.carmen (CARMEN FLASER/ODOM/TRUEPOS, full and 0.5° resolution) and
 // scene.png. Everything is written to a hidden sibling folder that is renamed into place only
 // when the run succeeded, so a failed run leaves nothing that looks like a result.
 #include <unistd.h>

@@ -1,5 +1,7 @@
 #include "sim/record/recorders.hpp"
 
+#include <limits>
+
 #include "hw/ros_msgs/bag_io.hpp"
 #include "hw/ros_msgs/conversions.hpp"
 #include "hw/ros_msgs/topics.hpp"
@@ -72,24 +74,46 @@ CarmenRecorder::CarmenRecorder(const std::string& path, const std::string& decim
                                const Pose2& mount)
     : full_(path), decimate_(decimate), mount_(mount) {
   if (decimate_ > 1) decimated_ = std::make_unique<carmen::CarmenWriter>(decimated_path);
-  const std::string offset = std::to_string(mount.x);
-  full_.WriteParam("robot_frontlaser_offset", offset);
-  if (decimated_) decimated_->WriteParam("robot_frontlaser_offset", offset);
+  full_.WriteLaserInBase(mount);
+  if (decimated_) decimated_->WriteLaserInBase(mount);
 }
 
 void CarmenRecorder::OnOdometry(const Odometry& odom) {
-  odom_pose_ = odom.pose;
+  odometry_.Add(odom);
+  while (!pending_.empty() && pending_.front().scan.stamp_s <= odom.stamp_s) {
+    Write(pending_.front());
+    pending_.pop_front();
+  }
   full_.WriteOdometry(odom);
   if (decimated_) decimated_->WriteOdometry(odom);
 }
 
 void CarmenRecorder::OnScan(const ScanFrame& f) {
-  const Pose2 laser = odom_pose_ * mount_;
-  full_.WriteLaser(f.scan, laser, odom_pose_);
-  if (decimated_) decimated_->WriteLaser(DecimateScan(f.scan, decimate_), laser, odom_pose_);
+  PendingScan s{f.scan, f.truth.robot_pose};
+  const auto latest = odometry_.LatestStamp();
+  if (pending_.empty() && latest && *latest >= f.scan.stamp_s) {
+    Write(s);
+  } else {
+    pending_.push_back(std::move(s));
+  }
+}
+
+void CarmenRecorder::Write(const PendingScan& s) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto odom = odometry_.At(s.scan.stamp_s);
+  const Pose2 odom_pose = odom ? odom->pose : Pose2{nan, nan, nan};
+  const Pose2 laser = odom_pose * mount_;
+  full_.WriteTruePose(s.scan.stamp_s, s.true_pose, odom_pose);
+  full_.WriteLaser(s.scan, laser, odom_pose);
+  if (decimated_) {
+    decimated_->WriteTruePose(s.scan.stamp_s, s.true_pose, odom_pose);
+    decimated_->WriteLaser(DecimateScan(s.scan, decimate_), laser, odom_pose);
+  }
 }
 
 void CarmenRecorder::Close() {
+  for (const PendingScan& s : pending_) Write(s);
+  pending_.clear();
   full_.Close();
   if (decimated_) decimated_->Close();
 }

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
+#include "core/types/odometry_interpolation.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
 #include "hw/ros_msgs/conversions.hpp"
 #include "hw/ros_msgs/topics.hpp"
@@ -87,9 +89,47 @@ TEST(Recorders, BagAndCarmenLogsReadBack) {
   ASSERT_EQ(half.lasers.size(), 40u);
   EXPECT_EQ(half.lasers[0].scan.ranges.size(), 541u);
   EXPECT_NEAR(half.lasers[0].scan.angle_increment, 0.5 * M_PI / 180, 1e-9);
-  // The laser pose is the odometry pose composed with the mount.
+  // The laser pose is the odometry pose composed with the mount, which the log states.
   const auto& last = full.lasers.back();
   EXPECT_NEAR(last.laser_pose.x - last.odom_pose.x, 0.20 * std::cos(last.odom_pose.theta), 1e-6);
+  for (const carmen::CarmenLog* log : {&full, &half}) {
+    ASSERT_TRUE(log->laser_in_base.has_value());
+    EXPECT_EQ(log->laser_in_base->x, config.laser.mount.x);
+    EXPECT_EQ(log->laser_in_base->y, config.laser.mount.y);
+    EXPECT_EQ(log->laser_in_base->theta, config.laser.mount.theta);
+    EXPECT_EQ(log->laser_in_base_source,
+              "PARAM robot_frontlaser_offset 0.2, robot_frontlaser_side_offset 0, robot_frontlaser_angular_offset 0; "
+              "the FLASER laser pose vs odometry pose agrees (40 scans)");
+    ASSERT_EQ(log->true_poses.size(), 40u);
+  }
+  // Each scan's odometry is the 50 Hz odometry interpolated at the scan's stamp (40 Hz: scans fall
+  // between odometry messages), not the latest message; TRUEPOS carries the true pose (as /truth/odom).
+  std::vector<Odometry> odom;
+  for (const auto& o : full.odometry) odom.push_back(o.odometry);
+  std::size_t between = 0;
+  for (std::size_t k = 0; k < full.lasers.size(); ++k) {
+    const auto& l = full.lasers[k];
+    const Odometry expect = InterpolateOdometry(odom, l.scan.stamp_s);
+    EXPECT_NEAR(l.odom_pose.x, expect.pose.x, 1e-12) << k;
+    EXPECT_NEAR(l.odom_pose.y, expect.pose.y, 1e-12) << k;
+    EXPECT_NEAR(l.odom_pose.theta, expect.pose.theta, 1e-12) << k;
+    between += std::abs(std::remainder(l.scan.stamp_s, 0.02)) > 1e-9;
+    const auto& t = full.true_poses[k];
+    EXPECT_EQ(t.stamp_s, l.scan.stamp_s);
+    EXPECT_EQ(t.odom_pose.x, l.odom_pose.x);
+    EXPECT_NEAR(t.true_pose.x, truth_odom[k].pose.x, 1e-12);
+    EXPECT_NEAR(t.true_pose.theta, truth_odom[k].pose.theta, 1e-12);
+  }
+  EXPECT_EQ(between, 30u);  // 10 of the 40 scan stamps (0, 0.1, .. 0.9 s) coincide with an odometry message
+  // File order stays time order: every line's stamp is at least the one before.
+  std::ifstream in(carmen_path);
+  double prev = -1.0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("FLASER", 0) != 0 && line.rfind("ODOM", 0) != 0 && line.rfind("TRUEPOS", 0) != 0) continue;
+    const double t = std::stod(line.substr(line.rfind(' ') + 1));
+    EXPECT_GE(t, prev) << line.substr(0, 40);
+    prev = t;
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/config/testing/error_of.hpp"
 #include "hw/carmen/carmen_log.hpp"
 
 namespace mwf::carmen {
@@ -21,13 +22,9 @@ std::string Flaser(int n, double t, const std::string& laser = "0 0 0", const st
   return l + " " + laser + " " + odom + " " + std::to_string(t) + " h " + std::to_string(t) + "\n";
 }
 
+// The CarmenError message of parsing `text` as u.log ("" when it parses).
 std::string ErrorOf(const std::string& text) {
-  try {
-    ParseCarmenLog(text, "u.log");
-  } catch (const CarmenError& e) {
-    return e.what();
-  }
-  return "no error";
+  return config::testing::ErrorOf<CarmenError>([&] { ParseCarmenLog(text, "u.log"); });
 }
 
 TEST(CarmenUnits, FovInRadiansOrDegrees) {
@@ -72,7 +69,7 @@ TEST(CarmenUnits, AmbiguousOrImpossibleValuesNameTheLine) {
   EXPECT_EQ(ErrorOf(Flaser(180, 1.0) + "PARAM laser_front_laser_resolution 3 h 0\n"),
             "u.log:2: PARAM laser_front_laser_resolution '3' (read for the FLASER line 1): its 180 beams would span "
             "540, above 360 degrees; expected a span in radians (<= 2 pi) or degrees (7 .. 360]");
-  // 0.04 over 180 beams spans 7.2 as degrees... and 0.035 spans 6.3: ambiguous.
+  // 0.035 over 180 beams spans 6.3: above 2 pi as radians, a 6.3° scanner as degrees.
   EXPECT_NE(ErrorOf("PARAM laser_front_laser_resolution 0.035 h 0\n" + Flaser(180, 1.0)).find("below 7 as degrees"),
             std::string::npos);
 }

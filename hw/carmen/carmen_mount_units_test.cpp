@@ -2,6 +2,7 @@
 // unit of the field-of-view and resolution PARAMs (radians or degrees, else an error naming the
 // line), the mounting pose from PARAMs or from the scans' laser-vs-odometry poses, and TRUEPOS lines.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>

@@ -1,6 +1,7 @@
 #include "sim/record/recorders.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -131,6 +132,44 @@ TEST(Recorders, BagAndCarmenLogsReadBack) {
     prev = t;
   }
   std::filesystem::remove_all(dir);
+}
+
+// The CARMEN recorder alone, fed by hand: odometry at 0 and 0.02 s moving along x at 1 m/s, scans at
+// 0.01 s (written when the 0.02 s odometry arrives: interpolated, 0.01 m) and 0.03 s (still waiting
+// at Close(): extrapolated with the last twist, 0.03 m). The mount goes to the PARAM lines.
+TEST(Recorders, CarmenOdometryAtTheScanStamp) {
+  const auto path = std::filesystem::temp_directory_path() / ("mwf_sim_carmen_" + std::to_string(::getpid()) + ".log");
+  const Pose2 mount{0.2, 0.05, 0.1};
+  {
+    CarmenRecorder carmen(path.string(), "", 1, mount);
+    ScanFrame f;
+    f.scan.angle_min = -0.5;
+    f.scan.angle_increment = 0.5;
+    f.scan.angle_max = 0.5;
+    f.scan.range_max = 10.0;
+    f.scan.ranges = {1.0f, 2.0f, 3.0f};
+    carmen.OnOdometry(Odometry{0.0, {0, 0, 0}, {1.0, 0, 0}});
+    f.scan.stamp_s = 0.01;
+    f.truth.robot_pose = {5, 6, 0.5};
+    carmen.OnScan(f);
+    carmen.OnOdometry(Odometry{0.02, {0.02, 0, 0}, {1.0, 0, 0}});
+    f.scan.stamp_s = 0.03;
+    carmen.OnScan(f);
+    carmen.Close();
+  }
+  const carmen::CarmenLog log = carmen::ReadCarmenLog(path.string());
+  std::filesystem::remove(path);
+  ASSERT_EQ(log.lasers.size(), 2u);
+  EXPECT_NEAR(log.lasers[0].odom_pose.x, 0.01, 1e-12);
+  EXPECT_NEAR(log.lasers[1].odom_pose.x, 0.03, 1e-12);
+  const Pose2 laser = Pose2{0.01, 0, 0} * mount;
+  EXPECT_NEAR(log.lasers[0].laser_pose.y, laser.y, 1e-12);
+  ASSERT_EQ(log.true_poses.size(), 2u);
+  EXPECT_EQ(log.true_poses[0].true_pose.x, 5.0);
+  EXPECT_EQ(log.true_poses[1].stamp_s, 0.03);
+  ASSERT_TRUE(log.laser_in_base.has_value());
+  EXPECT_EQ(log.laser_in_base->y, 0.05);
+  EXPECT_EQ(log.laser_in_base->theta, 0.1);
 }
 
 }  // namespace

@@ -91,9 +91,9 @@ TEST(RealCarmenLogLaser, MountAndUnitsAsStated) {
        "no laser_front_laser_fov PARAM: 180° by the beam count (180 beams)"},
       {"aces-corrected.log.gz", 0.0, "PARAM robot_frontlaser_offset 0.0; the FLASER laser pose vs odometry pose agrees (440 scans)",
        "no laser_front_laser_fov PARAM: 180° by the beam count (180 beams)"},
-      {"freiburg-101-corrected.log.gz", -0.04,
-       "PARAM robot_frontlaser_offset -0.04; the FLASER laser pose vs odometry pose differs: (0, 0, 0) in all 292 "
-       "scans (the PARAM is used)",
+      {"freiburg-101-corrected.log.gz", 0.0,
+       "FLASER laser pose vs odometry pose (0, 0, 0) (constant over 292 scans), used over PARAM "
+       "robot_frontlaser_offset -0.04, which differs",
        "no laser_front_laser_fov PARAM: 180° by the beam count (360 beams); laser_front_laser_resolution 0.5 read as "
        "degrees (0.5°: 360 beams span 180°)"},
   };

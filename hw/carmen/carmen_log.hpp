@@ -30,8 +30,11 @@
 // else from the scans: FLASER lines give the laser pose (x y theta) and the odometry pose,
 // ROBOTLASER1 lines the laser and the robot pose, so mount = pose^-1 * laser pose per scan. When that
 // is the same for every scan with finite poses (within 1 mm and 0.001 rad of the first) it is the
-// mount (their mean); when it varies, or no scan has poses, laser_in_base stays unset. Either way
-// laser_in_base_source says where the value came from, or why there is none (with the spread).
+// mount (their mean; equal triples are exactly the identity); when it varies, or no scan has poses,
+// laser_in_base stays unset. When the PARAMs and constant per-scan poses disagree, the scans win: they
+// are what the log's scans were placed with (freiburg-101's corrected log says
+// robot_frontlaser_offset -0.04 but writes equal laser and odometry poses, its reference being the
+// laser's). Either way laser_in_base_source says where the value came from, or why there is none.
 // Range limits: range_max = CarmenReadOptions::max_range_m, else PARAM robot_front_laser_max, else
 // 80 m (SICK logs write no-returns as 81.83 / 81.91 m, beyond that); range_min = 0.001 m (0 = error).
 // In that last case a saturated scanner is detected: when the largest FLASER reading at or below

@@ -85,19 +85,29 @@ TEST(CarmenMount, FromParams) {
   EXPECT_DOUBLE_EQ(log.laser_in_base->theta, 0.0);
   EXPECT_EQ(log.laser_in_base_source,
             "PARAM robot_frontlaser_offset 0.2; the FLASER laser pose vs odometry pose agrees (2 scans)");
-  // All three PARAMs; scans whose poses are equal contradict them (the PARAM wins, the source says so).
-  const CarmenLog three = ParseCarmenLog(
+  // All three PARAMs, and a scan placed by them (laser pose = the mount at the origin).
+  const std::string params =
       "PARAM robot_frontlaser_offset -0.04 h 0\nPARAM robot_frontlaser_side_offset 0.1 h 0\n"
-      "PARAM robot_frontlaser_angular_offset 0.05 h 0\n" +
-          Flaser(3, 1.0, "1 2 3", "1 2 3"),
-      "t.log");
+      "PARAM robot_frontlaser_angular_offset 0.05 h 0\n";
+  const CarmenLog three = ParseCarmenLog(params + Flaser(3, 1.0, "-0.04 0.1 0.05", "0 0 0"), "t.log");
   ASSERT_TRUE(three.laser_in_base.has_value());
   EXPECT_DOUBLE_EQ(three.laser_in_base->x, -0.04);
   EXPECT_DOUBLE_EQ(three.laser_in_base->y, 0.1);
   EXPECT_DOUBLE_EQ(three.laser_in_base->theta, 0.05);
   EXPECT_EQ(three.laser_in_base_source,
             "PARAM robot_frontlaser_offset -0.04, robot_frontlaser_side_offset 0.1, robot_frontlaser_angular_offset "
-            "0.05; the FLASER laser pose vs odometry pose differs: (0, 0, 0) in all 1 scan (the PARAM is used)");
+            "0.05; the FLASER laser pose vs odometry pose agrees (1 scan)");
+  // Scans whose laser and odometry poses are equal contradict the PARAMs: the scans win (exactly the
+  // identity), and the source says so.
+  const CarmenLog equal = ParseCarmenLog(params + Flaser(3, 1.0, "1 2 3", "1 2 3"), "e.log");
+  ASSERT_TRUE(equal.laser_in_base.has_value());
+  EXPECT_EQ(equal.laser_in_base->x, 0.0);
+  EXPECT_EQ(equal.laser_in_base->y, 0.0);
+  EXPECT_EQ(equal.laser_in_base->theta, 0.0);
+  EXPECT_EQ(equal.laser_in_base_source,
+            "FLASER laser pose vs odometry pose (0, 0, 0) (constant over 1 scan), used over PARAM "
+            "robot_frontlaser_offset -0.04, robot_frontlaser_side_offset 0.1, robot_frontlaser_angular_offset 0.05, "
+            "which differs");
   EXPECT_EQ(ErrorOf("PARAM robot_frontlaser_offset 20cm h 0\n" + Flaser(3, 1.0)),
             "u.log:1: PARAM robot_frontlaser_offset '20cm': expected a number (metres)");
 }

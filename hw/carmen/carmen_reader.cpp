@@ -413,8 +413,9 @@ void DeriveLaserInBase(CarmenLog& log, const std::string& name, const std::strin
                std::abs(WrapAngle(m.mean.theta - param.theta)) <= 1e-3) {
       log.laser_in_base_source += "; the " + which + " agrees (" + scans + ")";
     } else {
-      log.laser_in_base_source += "; the " + which + " differs: " + PoseText(m.mean) + " in all " + scans +
-                                  " (the PARAM is used)";
+      log.laser_in_base = m.mean;  // the poses the scans were placed with win (carmen_log.hpp)
+      log.laser_in_base_source = which + " " + PoseText(m.mean) + " (constant over " + scans + "), used over " +
+                                 stated + ", which differs";
     }
     return;
   }

@@ -19,8 +19,11 @@ runner::Recording LoadCarmenRecording(const std::string& path, const std::option
   if (laser_in_base) {
     rec.info.laser_in_base = *laser_in_base;
     rec.info.laser_in_base_source = "--laser-pose (given)";
+  } else if (log.laser_in_base) {
+    rec.info.laser_in_base = *log.laser_in_base;
+    rec.info.laser_in_base_source = log.laser_in_base_source;
   } else {
-    rec.info.laser_in_base_source = "not stated by the log: identity";
+    rec.info.laser_in_base_source = log.laser_in_base_source + "; identity (give --laser-pose X Y THETA_RAD)";
   }
   return rec;
 }

@@ -48,6 +48,3 @@ include(GoogleTest)
 foreach(dir core agents sim hw bench tests)
   add_subdirectory(${dir})
 endforeach()
-
-get_property(_mwf_cli_libs GLOBAL PROPERTY MWF_CLI_LIBS)
-target_link_libraries(mwf PRIVATE ${_mwf_cli_libs})

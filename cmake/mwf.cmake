@@ -52,8 +52,3 @@ function(mwf_find_opencv_ml)
   target_include_directories(mwf_opencv_ml SYSTEM INTERFACE ${OPENCV_ML_INCLUDE})
   target_link_libraries(mwf_opencv_ml INTERFACE ${OPENCV_ML_LIB} ${OPENCV_CORE_LIB})
 endfunction()
-
-# Libraries the `mwf` program links (its commands live in bench/cli/cmd_*.cpp).
-function(mwf_cli_link)
-  set_property(GLOBAL APPEND PROPERTY MWF_CLI_LIBS ${ARGN})
-endfunction()

@@ -1,8 +1,18 @@
-# The `mwf` program: every cmd_*.cpp here is one subcommand. Libraries that commands need are added
-# with mwf_cli_link(...) from their own CMakeLists and linked at the end of the top-level file.
+# The `mwf` program: every cmd_*.cpp here is one subcommand. It is the front end: it links the
+# libraries its commands use, listed here; no lower layer names it.
 file(GLOB MWF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(mwf ${MWF_CLI_SOURCES})
-target_link_libraries(mwf PRIVATE CLI11::CLI11)
+target_link_libraries(mwf PRIVATE
+  CLI11::CLI11
+  mwf_run                  # mwf run (bench/run)
+  mwf_sim mwf_sim_record   # mwf sim
+  mwf_scenario             # mwf validate, worlds and scenarios
+  mwf_slam_rbpf mwf_slam_graph mwf_pipeline  # mwf slam
+  mwf_carmen mwf_ros_msgs  # logs and bags read and written
+  mwf_eval                 # mwf eval-map
+  mwf_eval_tracking_bag    # mwf track, mwf eval-tracking
+  mwf_perception_data      # mwf train-legs
+  mwf_export mwf_render)   # maps, trajectories, pictures
 target_include_directories(mwf PRIVATE ${PROJECT_SOURCE_DIR})
 mwf_warnings(mwf)
 

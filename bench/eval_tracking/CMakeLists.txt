@@ -8,10 +8,6 @@ if(TARGET mwf_tracking_detect AND TARGET mwf_ros_msgs AND TARGET mwf_slam_graph)
   # The leg_tracker_benchmarks recording in ../shared/data (skipped when absent).
   mwf_test(mwf_eval_tracking_data_test LABEL data SOURCES benchmark_data_test.cpp LIBS mwf_eval_tracking_bag)
 endif()
-# `mwf track` and `mwf eval-tracking` (bench/cli/cmd_track.cpp, cmd_eval_tracking.cpp).
-if(TARGET mwf_eval_tracking_bag)
-  mwf_cli_link(mwf_eval_tracking_bag mwf_render)
-endif()
 # Scenario: two people crossing in simulation, ids must not swap.
 if(TARGET mwf_tracking_detect AND TARGET mwf_sim)
   mwf_test(mwf_tracking_scenario_test LABEL scenario SOURCES tracking_scenario_test.cpp

@@ -4,4 +4,3 @@ mwf_library(mwf_export
   LIBS mwf_types mwf_config ${OCTOMAP_LIBRARIES})
 target_include_directories(mwf_export SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 mwf_test(mwf_export_test LABEL unit SOURCES export_test.cpp LIBS mwf_export)
-mwf_cli_link(mwf_export)

@@ -10,7 +10,6 @@ target_compile_definitions(mwf_perception_data PRIVATE MWF_WORLDS_DIR="${PROJECT
 if(TARGET mwf_sim AND TARGET mwf_scenario)
   target_compile_definitions(mwf_perception_data PUBLIC MWF_PERCEPTION_HAVE_SIM=1)
 endif()
-mwf_cli_link(mwf_perception_data)
 mwf_test(mwf_perception_data_test LABEL data SOURCES real_data_test.cpp LIBS mwf_perception_data)
 if(TARGET mwf_sim AND TARGET mwf_scenario)
   mwf_test(mwf_perception_sim_test LABEL scenario SOURCES sim_data_test.cpp LIBS mwf_perception_data)

@@ -3,4 +3,3 @@ mwf_library(mwf_render
   SOURCES image.cpp canvas.cpp canvas_shapes.cpp canvas_grid.cpp canvas_text.cpp font5x7.cpp overlay.cpp scene.cpp
   LIBS mwf_types PkgConfig::OSMESA PNG::PNG)
 mwf_test(mwf_render_test LABEL unit SOURCES render_test.cpp LIBS mwf_render)
-mwf_cli_link(mwf_render)

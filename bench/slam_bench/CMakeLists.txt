@@ -1,5 +1,4 @@
-# rbpf: the `mwf slam` command's libraries, the real-data test on the CARMEN logs and the benchmarks.
-mwf_cli_link(mwf_slam_rbpf mwf_carmen mwf_export mwf_ros_msgs)
+# rbpf on the CARMEN logs: the runner, the real-data test and the benchmarks.
 mwf_library(mwf_slam_bench_support SOURCES carmen_run.cpp LIBS mwf_slam_rbpf mwf_carmen)
 mwf_test(mwf_slam_data_test LABEL data SOURCES rbpf_data_test.cpp LIBS mwf_slam_bench_support)
 if(TARGET benchmark::benchmark)

@@ -1,5 +1,3 @@
 # mwf_sim_record: observers writing a simulation to a ROS bag, CARMEN logs and path records.
 mwf_library(mwf_sim_record SOURCES recorders.cpp scene_picture.cpp LIBS mwf_sim mwf_ros_msgs mwf_carmen mwf_render)
 mwf_test(mwf_sim_record_test SOURCES recorders_test.cpp LIBS mwf_sim_record)
-# `mwf sim` (bench/cli/cmd_sim.cpp) needs the simulator, its recorders and the scene renderer.
-mwf_cli_link(mwf_sim_record mwf_sim mwf_render)

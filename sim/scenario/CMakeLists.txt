@@ -3,4 +3,3 @@ mwf_library(mwf_scenario SOURCES yaml_points.cpp geometry_loader.cpp geometry_qu
             LIBS mwf_config mwf_types mwf_agents yaml-cpp Eigen3::Eigen)
 mwf_test(mwf_scenario_test SOURCES geometry_loader_test.cpp geometry_query_test.cpp scenario_test.cpp
          shipped_files_test.cpp LIBS mwf_scenario)
-mwf_cli_link(mwf_scenario)  # for `mwf validate` (bench/cli/cmd_validate.cpp)

@@ -9,4 +9,3 @@ mwf_test(mwf_slam_graph_test LABEL unit
           pose_graph_optimizer_test.cpp graph_slam_config_test.cpp graph_slam_test.cpp
   LIBS mwf_slam_graph)
 mwf_test(mwf_slam_graph_data_test LABEL data SOURCES graph_slam_data_test.cpp LIBS mwf_slam_graph ZLIB::ZLIB)
-mwf_cli_link(mwf_slam_graph)

@@ -6,12 +6,12 @@
 #include <filesystem>
 
 #include "bench/cli/command.hpp"
+#include "bench/render/scene_picture.hpp"
 #include "bench/run/run_outputs.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
 #include "hw/ros_msgs/conversions.hpp"
 #include "hw/ros_msgs/topics.hpp"
 #include "sim/record/recorders.hpp"
-#include "sim/record/scene_picture.hpp"
 
 namespace {
 

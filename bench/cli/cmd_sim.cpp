@@ -17,13 +17,13 @@
 #include <vector>
 
 #include "bench/cli/command.hpp"
+#include "bench/render/scene_picture.hpp"
 #include "core/config/yaml_override.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "sim/engine/output_hash.hpp"
 #include "sim/engine/scripted_driver.hpp"
 #include "sim/engine/simulation.hpp"
 #include "sim/record/recorders.hpp"
-#include "sim/record/scene_picture.hpp"
 #include "sim/scenario/geometry_query.hpp"
 #include "sim/scenario/scenario.hpp"
 

@@ -1,4 +1,4 @@
-#include "sim/record/scene_picture.hpp"
+#include "bench/render/scene_picture.hpp"
 
 #include "bench/render/canvas.hpp"
 #include "bench/render/scene.hpp"

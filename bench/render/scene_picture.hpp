@@ -1,5 +1,7 @@
 // scene.png of a simulated run: the world, the robot's true path, people's paths and the scan that
-// saw people best, its points coloured by ground-truth label (rendered headless, bench/render).
+// saw people best, its points coloured by ground-truth label (rendered headless). The simulator
+// records (sim/record's PathRecorder); bench draws. Declared in mwf::sim, where its callers
+// (bench/cli/cmd_sim.cpp, cmd_run.cpp) name it.
 #pragma once
 
 #include <string>

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/types/occupancy_grid.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::eval {
 

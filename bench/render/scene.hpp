@@ -1,4 +1,4 @@
-// Drawing a world's static geometry (worlds/geometry.hpp) on a canvas, for scene pictures.
+// Drawing a world's static geometry (sim/scenario/geometry.hpp) on a canvas, for scene pictures.
 #pragma once
 
 #include <vector>
@@ -6,7 +6,7 @@
 #include "bench/render/canvas.hpp"
 #include "core/types/laser_scan.hpp"
 #include "core/types/pose2.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::render {
 

@@ -15,7 +15,7 @@
 #include "core/follow/follower.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "sim/engine/ground_truth.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::run {
 

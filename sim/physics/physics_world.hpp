@@ -12,7 +12,7 @@
 #include "core/types/pose2.hpp"
 #include "sim/physics/beam_sweep.hpp"
 #include "sim/physics/labels.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::sim {
 

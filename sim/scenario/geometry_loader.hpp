@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/config/yaml_reader.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::world {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/types/pose2.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::world {
 

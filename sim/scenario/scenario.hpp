@@ -11,7 +11,7 @@
 #include "agents/crowd.hpp"
 #include "agents/route.hpp"
 #include "core/types/pose2.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::scenario {
 

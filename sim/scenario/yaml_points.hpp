@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "core/types/pose2.hpp"
-#include "worlds/geometry.hpp"
+#include "sim/scenario/geometry.hpp"
 
 namespace mwf::world {
 
-// [x, y] in metres with |x|, |y| <= kMaxCoordinateM (worlds/geometry.hpp); throws
+// [x, y] in metres with |x|, |y| <= kMaxCoordinateM (sim/scenario/geometry.hpp); throws
 // config::ConfigError naming file:line:col and `key_path` otherwise.
 Eigen::Vector2d ReadPoint(const YAML::Node& n, const std::string& file, const std::string& key_path);
 // A list of [x, y] points (at least one).

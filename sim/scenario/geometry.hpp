@@ -1,5 +1,6 @@
 // Static geometry of a simulated world (metres, world frame). Produced by the world loader
-// (worlds/), consumed by the simulator (sim/) and by evaluation (exact ground-truth maps).
+// (geometry_loader.hpp, from worlds/*.yaml), consumed by the simulator (sim/) and by evaluation
+// (exact ground-truth maps) and rendering in bench/.
 #pragma once
 
 #include <Eigen/Core>

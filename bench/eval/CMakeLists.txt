@@ -4,8 +4,3 @@ mwf_library(mwf_eval
   LIBS mwf_types mwf_scenario nanoflann::nanoflann Eigen3::Eigen)
 mwf_test(mwf_eval_test LABEL unit SOURCES adnn_test.cpp geometry_map_test.cpp trajectory_error_test.cpp LIBS mwf_eval)
 mwf_test(mwf_eval_io_test LABEL unit SOURCES eval_io_test.cpp LIBS mwf_eval mwf_export mwf_render)
-if(MWF_BUILD_BENCH AND TARGET benchmark::benchmark)
-  add_executable(mwf_eval_bench adnn_bench.cpp)
-  target_link_libraries(mwf_eval_bench PRIVATE mwf_eval benchmark::benchmark)
-  mwf_warnings(mwf_eval_bench)
-endif()

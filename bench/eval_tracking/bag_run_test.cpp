@@ -8,7 +8,7 @@
 #include <fstream>
 #include <optional>
 
-#include "bench/tracking_bench/synthetic_scene.hpp"
+#include "bench/perf/synthetic_scene.hpp"
 #include "core/perception/leg_training.hpp"
 #include "hw/ros_msgs/bag_io.hpp"
 #include "hw/ros_msgs/conversions.hpp"

@@ -1,4 +1,4 @@
-# Leg-detector data sets (real bags, simulation), `mwf train-legs`, data tests and benchmark.
+# Leg-detector data sets (real bags, simulation), `mwf train-legs` and data tests.
 set(_sources real_data.cpp train_legs.cpp)
 set(_libs mwf_perception mwf_ros_msgs)
 if(TARGET mwf_sim AND TARGET mwf_scenario)  # sim/ is added before bench/
@@ -13,10 +13,4 @@ endif()
 mwf_test(mwf_perception_data_test LABEL data SOURCES real_data_test.cpp LIBS mwf_perception_data)
 if(TARGET mwf_sim AND TARGET mwf_scenario)
   mwf_test(mwf_perception_sim_test LABEL scenario SOURCES sim_data_test.cpp LIBS mwf_perception_data)
-endif()
-
-if(TARGET benchmark::benchmark AND MWF_BUILD_BENCH)
-  add_executable(perception_bench perception_bench.cpp)
-  target_link_libraries(perception_bench PRIVATE mwf_perception benchmark::benchmark)
-  mwf_warnings(perception_bench)
 endif()

@@ -1,5 +1,6 @@
 // A synthetic 1081-beam UTM-30LX-like scan of a room with walking people (two leg circles each)
-// and static clutter, with per-beam leg labels: input for the tracking benchmarks.
+// and static clutter, with per-beam leg labels: input for the tracking benchmark (tracking_bench.cpp)
+// and for bench/eval_tracking/bag_run_test.cpp.
 #pragma once
 
 #include <Eigen/Core>

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "bench/tracking_bench/synthetic_scene.hpp"
+#include "bench/perf/synthetic_scene.hpp"
 #include "core/perception/leg_detector.hpp"
 #include "core/perception/leg_training.hpp"
 #include "core/tracking/detector_input.hpp"

@@ -11,7 +11,7 @@ target_link_libraries(mwf PRIVATE
   mwf_carmen mwf_ros_msgs  # logs and bags read and written
   mwf_eval                 # mwf eval-map
   mwf_eval_tracking_bag    # mwf track, mwf eval-tracking
-  mwf_perception_data      # mwf train-legs
+  mwf_train_legs           # mwf train-legs
   mwf_export mwf_render mwf_scene_picture)  # maps, trajectories, pictures
 target_include_directories(mwf PRIVATE ${PROJECT_SOURCE_DIR})
 mwf_warnings(mwf)

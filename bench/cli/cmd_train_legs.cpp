@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "bench/cli/command.hpp"
-#include "bench/perception_bench/train_legs.hpp"
+#include "bench/train_legs/train_legs.hpp"
 
 namespace {
 

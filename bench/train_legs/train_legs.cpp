@@ -1,6 +1,6 @@
 // `mwf train-legs` (Leigh et al. 2015, leg_tracker's train_leg_detector): data sets, training, held-out
 // precision/recall.
-#include "bench/perception_bench/train_legs.hpp"
+#include "bench/train_legs/train_legs.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,10 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bench/perception_bench/real_data.hpp"
+#include "bench/train_legs/real_data.hpp"
 #include "core/types/rng.hpp"
 #ifdef MWF_PERCEPTION_HAVE_SIM
-#include "bench/perception_bench/sim_data.hpp"
+#include "bench/train_legs/sim_data.hpp"
 #endif
 
 namespace mwf::perception {

@@ -1,5 +1,5 @@
 // Simulated training scans for the leg forest from the shipped scenarios (sim/ engine, per-beam labels).
-#include "bench/perception_bench/sim_data.hpp"
+#include "bench/train_legs/sim_data.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The shipped default model for the simulated UTM-30LX finds the simulator's legs (per-beam labels).
 #include <gtest/gtest.h>
 
-#include "bench/perception_bench/sim_data.hpp"
+#include "bench/train_legs/sim_data.hpp"
 #include "core/perception/leg_detector.hpp"
 #include "core/perception/leg_forest.hpp"
 #include "core/perception/perception_config.hpp"

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "bench/perception_bench/real_data.hpp"
+#include "bench/train_legs/real_data.hpp"
 #include "core/perception/leg_forest.hpp"
 #include "core/perception/perception_config.hpp"
 

@@ -1,5 +1,5 @@
 // Reading leg_tracker's labelled training bags (Leigh et al. 2015) through hw/ (our bag reader).
-#include "bench/perception_bench/real_data.hpp"
+#include "bench/train_legs/real_data.hpp"
 
 #include <stdexcept>
 

@@ -36,7 +36,7 @@ TEST(GraphSlamData, IntelFirstScansAteBound) {
   Rng rng(1, "intel-odometry");
   std::vector<Pose2> ref, odom, est;
   Pose2 o = scans[0].laser_pose;
-  // bench/graph_bench/carmen.yaml: 5 cm grids, every scan inserted, loosened priors, strong closures.
+  // bench/carmen_slam/carmen_graph.yaml: 5 cm grids, every scan inserted, loosened priors, strong closures.
   GraphSlamConfig config;
   config.map_resolution_m = 0.05;
   config.motion_filter.max_distance_m = 0.0;

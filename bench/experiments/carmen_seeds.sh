@@ -2,14 +2,14 @@
 # Real-log SLAM over several filter seeds (the protocol of ../shared/data/README.md): each CARMEN log is
 # degraded once by ../shared/tools/carmen_degrade.py (seed 1), then `mwf slam` runs it with filter seeds
 # 1..SEEDS and ../shared/tools/ate.py scores each run against the reference poses.
-# Usage: bench/experiments/carmen_seeds.sh [SLAM=rbpf] [SEEDS=10] [CONFIG=bench/slam_bench/carmen_rbpf.yaml]
+# Usage: bench/experiments/carmen_seeds.sh [SLAM=rbpf] [SEEDS=10] [CONFIG=bench/carmen_slam/carmen_rbpf.yaml]
 #        [OUT=out/carmen_seeds] [JOBS=2]
 # Prints one line per log: ATE (m) per seed, min-max, and mean wall time; writes OUT/<log>/s<seed>/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 SLAM=${1:-rbpf}
 SEEDS=${2:-10}
-CONFIG=${3:-bench/slam_bench/carmen_rbpf.yaml}
+CONFIG=${3:-bench/carmen_slam/carmen_rbpf.yaml}
 OUT=${4:-out/carmen_seeds}
 JOBS=${5:-2}
 MWF=${MWF:-./build/bench/cli/mwf}

@@ -1,4 +1,4 @@
-#include "bench/slam_bench/carmen_run.hpp"
+#include "bench/carmen_slam/carmen_run.hpp"
 
 #include <chrono>
 #include <cstdlib>

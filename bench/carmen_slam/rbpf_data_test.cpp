@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "bench/slam_bench/carmen_run.hpp"
+#include "bench/carmen_slam/carmen_run.hpp"
 
 namespace mwf::slam::bench {
 namespace {
@@ -25,7 +25,7 @@ TEST(RbpfData, IntelFirst200ScansBeatOdometry) {
   ASSERT_EQ(log.scans.size(), 200u);
   rbpf::RbpfConfig c;
   c.grid.resolution_m = 0.05;
-  c.matcher.kernel_size = 2;  // as bench/slam_bench/carmen_rbpf.yaml
+  c.matcher.kernel_size = 2;  // as bench/carmen_slam/carmen_rbpf.yaml
   const RunResult r = RunRbpf(log, c);
   std::printf("intel[0:200] at 0.05 m: odometry ATE %.3f m, rbpf ATE %.3f m, %zu processed, %.1f s\n",
               r.odometry_ate_m, r.ate_m, r.processed, r.wall_s);
@@ -50,7 +50,7 @@ TEST_P(AcesSeed, WholeLogWithinTwiceGMapping) {
   ASSERT_EQ(log.scans.size(), 440u);
   rbpf::RbpfConfig c;
   c.grid.resolution_m = 0.05;
-  c.matcher.kernel_size = 2;  // as bench/slam_bench/carmen_rbpf.yaml
+  c.matcher.kernel_size = 2;  // as bench/carmen_slam/carmen_rbpf.yaml
   c.seed = GetParam();
   const RunResult r = RunRbpf(log, c);
   std::printf("aces at 0.05 m, filter seed %llu: odometry ATE %.3f m, rbpf ATE %.3f m, %.1f s\n",

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "bench/slam_bench/carmen_run.hpp"
+#include "bench/carmen_slam/carmen_run.hpp"
 #include "core/slam/rbpf/rbpf_slam.hpp"
 #include "core/slam/rbpf/relocalization.hpp"
 #include "core/slam/rbpf/sim_room_testing.hpp"
@@ -225,7 +225,7 @@ void BM_IntelWholeLog(benchmark::State& state) {
   const bench::DegradedLog log = bench::LoadDegraded(degraded, reference);
   rbpf::RbpfConfig c;
   c.grid.resolution_m = 0.05;
-  c.matcher.kernel_size = 2;  // as bench/slam_bench/carmen_rbpf.yaml
+  c.matcher.kernel_size = 2;  // as bench/carmen_slam/carmen_rbpf.yaml
   for (auto _ : state) {
     const bench::RunResult r = bench::RunRbpf(log, c);
     state.counters["ate_m"] = r.ate_m;

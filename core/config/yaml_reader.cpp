@@ -3,6 +3,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -168,6 +169,63 @@ void MapReader::Finish() const {
     }
   }
 }
+
+Range AtLeast(double lo) {
+  Range r;
+  r.lo_ = lo;
+  return r;
+}
+Range Greater(double lo) {
+  Range r = AtLeast(lo);
+  r.lo_open_ = true;
+  return r;
+}
+Range AtMost(double hi) { return Range().AtMost(hi); }
+Range Below(double hi) { return Range().Below(hi); }
+Range InRange(double lo, double hi) { return AtLeast(lo).AtMost(hi); }
+
+Range Range::AtMost(double hi) const {
+  Range r = *this;
+  r.hi_ = hi;
+  r.hi_open_ = false;
+  return r;
+}
+Range Range::Below(double hi) const {
+  Range r = AtMost(hi);
+  r.hi_open_ = true;
+  return r;
+}
+
+bool Range::Contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (lo_ && (lo_open_ ? !(v > *lo_) : !(v >= *lo_))) return false;
+  if (hi_ && (hi_open_ ? !(v < *hi_) : !(v <= *hi_))) return false;
+  return true;
+}
+
+std::string Range::Describe() const {
+  if (lo_ && hi_)
+    return std::string("in ") + (lo_open_ ? "(" : "[") + FormatNumber(*lo_) + ", " + FormatNumber(*hi_) +
+           (hi_open_ ? ")" : "]");
+  if (lo_) return (lo_open_ ? "> " : ">= ") + FormatNumber(*lo_);
+  if (hi_) return (hi_open_ ? "< " : "<= ") + FormatNumber(*hi_);
+  return "(any value)";
+}
+
+std::string FormatNumber(double v) {
+  char buf[64];
+  const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string FormatNumber(float v) {
+  char buf[64];
+  const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+YAML::Node NumberNode(double v) { return YAML::Node(FormatNumber(v)); }
+YAML::Node NumberNode(float v) { return YAML::Node(FormatNumber(v)); }
 
 template <>
 const char* ExpectedName<double>() { return "a number"; }

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,39 @@ Document LoadString(const std::string& text, const std::string& name);
 // Formats "file:line:col: key 'path': message" for a node (line/col 1-based; omitted when unknown).
 std::string Where(const std::string& file, const YAML::Node& node, const std::string& key_path);
 
+// An allowed interval for a number read by MapReader::Read, each end inclusive, exclusive or open:
+//   config::AtLeast(0.0)                  v >= 0
+//   config::Greater(0.0)                  v > 0
+//   config::InRange(0.0, 1.0)             0 <= v <= 1
+//   config::AtLeast(0.0).Below(1.0)       0 <= v < 1   (AtMost / Below bound the top)
+// Describe() gives the text of the error: ">= 0", "> 0", "in [0, 1]", "in [0, 1)".
+class Range {
+ public:
+  Range AtMost(double hi) const;  // also v <= hi
+  Range Below(double hi) const;   // also v < hi
+  bool Contains(double v) const;  // false for NaN
+  std::string Describe() const;
+
+ private:
+  friend Range AtLeast(double lo);
+  friend Range Greater(double lo);
+  std::optional<double> lo_, hi_;
+  bool lo_open_ = false, hi_open_ = false;
+};
+Range AtLeast(double lo);
+Range Greater(double lo);
+Range AtMost(double hi);
+Range Below(double hi);
+Range InRange(double lo, double hi);
+
+// Shortest text that reads back as the same double (17 significant digits at most): 0.1 -> "0.1".
+// A float is written as the shortest text of the float (0.85f -> "0.85", which reads back as 0.85f).
+std::string FormatNumber(double v);
+std::string FormatNumber(float v);
+// A YAML scalar holding FormatNumber(v); yaml-cpp's own encoding writes 0.1 as 0.10000000000000001.
+YAML::Node NumberNode(double v);
+YAML::Node NumberNode(float v);
+
 // Reads one YAML mapping field by field, tracking which keys were read so that Finish() can reject
 // unknown keys. Readers for nested mappings come from Child(). Type errors and failed checks throw
 // ConfigError naming the exact key.
@@ -47,6 +81,14 @@ class MapReader {
   bool Optional(const std::string& key, T& value);
   template <class T>
   T Required(const std::string& key);
+  // Reads `key` into *value when present (keeps the value otherwise), then checks that the value,
+  // read or kept, lies in `range`; else throws
+  //   "FILE:LINE:COL: key 'tracker.gate_m': expected a number > 0, got '-1'"
+  // (ExpectedName<T>() names the number). Returns whether the key was present.
+  template <class T>
+  bool Read(const std::string& key, T* value);
+  template <class T>
+  bool Read(const std::string& key, T* value, const Range& range);
   // Reader for a nested mapping; a missing optional child reads as an empty mapping.
   MapReader Child(const std::string& key, bool required = false);
   // The raw node of a key (marked as read); throws when required and missing.
@@ -93,6 +135,18 @@ bool MapReader::Optional(const std::string& key, T& value) {
   if (!n.IsDefined() || n.IsNull()) return false;
   value = Convert<T>(key, n);
   return true;
+}
+
+template <class T>
+bool MapReader::Read(const std::string& key, T* value) {
+  return Optional(key, *value);
+}
+
+template <class T>
+bool MapReader::Read(const std::string& key, T* value, const Range& range) {
+  const bool present = Optional(key, *value);
+  Expect(range.Contains(static_cast<double>(*value)), key, std::string(ExpectedName<T>()) + " " + range.Describe());
+  return present;
 }
 
 template <class T>

@@ -84,6 +84,55 @@ TEST(YamlReader, ExpectAndMissingRequired) {
   EXPECT_NE(ErrorOf([&] { r.Optional("size", u); }).find("non-negative whole number"), std::string::npos);
 }
 
+TEST(YamlReader, ReadChecksTheRange) {
+  const Document d = LoadString("tracker:\n  gate_m: -1\n  n: 0\n  c: 1\n  ok: 0.5\n", "r.yaml");
+  MapReader root(d.root, d.file);
+  MapReader r = root.Child("tracker");
+  double v = 0.3;
+  EXPECT_EQ(ErrorOf([&] { r.Read("gate_m", &v, AtLeast(0.0)); }),
+            "r.yaml:2:11: key 'tracker.gate_m': expected a number >= 0, got '-1'");
+  int n = 3;
+  EXPECT_EQ(ErrorOf([&] { r.Read("n", &n, InRange(1, 10)); }),
+            "r.yaml:3:6: key 'tracker.n': expected a whole number in [1, 10], got '0'");
+  double c = 0;
+  EXPECT_EQ(ErrorOf([&] { r.Read("c", &c, AtLeast(0.0).Below(1.0)); }),
+            "r.yaml:4:6: key 'tracker.c': expected a number in [0, 1), got '1'");
+  double ok = 0;
+  EXPECT_TRUE(r.Read("ok", &ok, Greater(0.0).AtMost(0.5)));
+  EXPECT_EQ(ok, 0.5);
+  // An absent key keeps its value, which is checked too (the error then names the mapping).
+  double kept = 2.0;
+  EXPECT_FALSE(r.Read("absent", &kept, AtMost(2.0)));
+  EXPECT_NE(ErrorOf([&] { r.Read("absent", &kept, Below(2.0)); }).find("key 'tracker.absent': expected a number < 2"),
+            std::string::npos);
+}
+
+TEST(YamlReader, RangeBounds) {
+  EXPECT_TRUE(AtLeast(0.0).Contains(0.0));
+  EXPECT_FALSE(Greater(0.0).Contains(0.0));
+  EXPECT_FALSE(Greater(0.0).Below(1.0).Contains(1.0));
+  EXPECT_TRUE(InRange(0.0, 1.0).Contains(1.0));
+  EXPECT_FALSE(InRange(0.0, 1.0).Contains(std::nan("")));
+  EXPECT_EQ(Greater(0.0).Below(1.0).Describe(), "in (0, 1)");
+  EXPECT_EQ(InRange(0.001, 1e6).Describe(), "in [0.001, 1e+06]");
+}
+
+TEST(YamlReader, NumbersAreWrittenShortestAndReadBackExactly) {
+  EXPECT_EQ(FormatNumber(0.1), "0.1");
+  EXPECT_EQ(FormatNumber(0.85f), "0.85");
+  EXPECT_EQ(FormatNumber(-0.85f / 3.0f), "-0.28333333");
+  for (const double v : {0.1, 1.0 / 3.0, 0.0174533, 1e-300, -2.5e17}) {
+    YAML::Node n;
+    n["v"] = NumberNode(v);
+    const Document d = LoadString(YAML::Dump(n), "n.yaml");
+    EXPECT_EQ(ConvertNode<double>(d.root["v"], d.file, "v"), v);
+  }
+  const float f = -0.85f / 3.0f;
+  YAML::Node n;
+  n["v"] = NumberNode(f);
+  EXPECT_EQ(ConvertNode<float>(LoadString(YAML::Dump(n), "f.yaml").root["v"], "f.yaml", "v"), f);
+}
+
 TEST(YamlReader, MissingChildReadsAsEmptyMapping) {
   const Document d = LoadString("a: 1\n", "m.yaml");
   const YAML::Node& root = d.root;

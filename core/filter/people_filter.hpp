@@ -21,6 +21,7 @@ enum class FilterMode { kPeople, kLegs, kPeopleAndLegs };
 struct FilterConfig {
   double zeta_m = 0.35;  // ζ (Table II): a point closer than this to a track is a person's
   FilterMode mode = FilterMode::kPeople;
+  bool operator==(const FilterConfig&) const = default;
 };
 
 // Reads `zeta_m` (> 0) and `mode` (people | legs | people_and_legs); rejects unknown keys.

@@ -35,6 +35,7 @@ struct FollowerConfig {
                                      // follow_distance (a stopping target's velocity estimate lags)
   TargetSelectorConfig target;
   SafetyConfig safety;
+  bool operator==(const FollowerConfig&) const = default;
 };
 
 enum class FollowState { kWaitingForTarget, kFollowing, kSearching, kLostWaiting, kStale };

@@ -11,6 +11,7 @@ struct PidGains {
   double output_min = -1.0;  // output saturation (the controlled velocity's limits)
   double output_max = 1.0;
   double integral_limit = 1.0;  // |ki · ∫e dt| never exceeds this (extra windup bound)
+  bool operator==(const PidGains&) const = default;
 };
 
 class Pid {

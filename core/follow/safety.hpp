@@ -20,6 +20,7 @@ struct SafetyConfig {
   double max_decel_mps2 = 1.0;        // v ≤ sqrt(2·a·(d − stop)): can always brake in time
   double target_exclusion_radius_m = 0.45;  // points this close to the followed person are the
                                             // target's (its clearance is handled separately)
+  bool operator==(const SafetyConfig&) const = default;
 };
 
 struct SafetyResult {

@@ -69,6 +69,7 @@ struct TargetSelectorConfig {
                                          // (a track stuck on one footfall, or coasting, for its last
                                          // second reports no velocity); else its velocity's direction
                                          // when faster than heading_check
+  bool operator==(const TargetSelectorConfig&) const = default;
 };
 
 enum class TargetState { kNone, kTracking, kLost };

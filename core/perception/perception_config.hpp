@@ -23,6 +23,7 @@ struct PerceptionConfig {
   // Clusters wider than this (first–last point, m) are never legs and are not classified (speed: long
   // wall segments would dominate the feature cost). Not in leg_tracker; a pair of legs is < 0.6 m.
   double max_cluster_width_m = 1.0;
+  bool operator==(const PerceptionConfig&) const = default;
 };
 
 // Whether the detector classifies a cluster with this centre range and width (config's windows).

@@ -14,6 +14,7 @@ struct KalmanConfig {
   double r = 0.1;                    // measurement noise (m²)
   double p0 = 0.05;                  // initial covariance diagonal
   double reference_period_s = 0.025; // scan period at which q is defined (the paper's 40 Hz)
+  bool operator==(const KalmanConfig&) const = default;
 };
 
 // State [x y ẋ ẏ] (m, m/s) and its covariance.

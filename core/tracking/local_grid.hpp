@@ -17,6 +17,7 @@ struct LocalGridConfig {
   double decay_time_s = 3.0;
   double occupied_time_s = 0.2;
   double radius_m = 15.0;  // cells farther than this from the sensor are forgotten
+  bool operator==(const LocalGridConfig&) const = default;
 };
 
 // Sparse grid in the odometry frame; only cells that ever held a point are stored.

@@ -53,6 +53,7 @@ struct TrackerConfig {
   double expected_min_pair_s = 0.5;     // in the expected-person region (tracker.hpp), a standing
                                         // pair must have been a pair this long to start a person
   LocalGridConfig grid;                 // free-space grid of non-leg clusters
+  bool operator==(const TrackerConfig&) const = default;
 };
 
 // Reads a tracker config mapping (keys as the field names, `motion: path_length | displacement`; `q`, `r`, `p0`, `reference_period_s`

@@ -48,6 +48,7 @@ struct Pose2 {
     return m;
   }
   static Pose2 FromMatrix(const Eigen::Matrix3d& m) { return {m(0, 2), m(1, 2), std::atan2(m(1, 0), m(0, 0))}; }
+  bool operator==(const Pose2&) const = default;
 };
 
 // Relative motion a⁻¹ ∘ b: pose b expressed in frame a.

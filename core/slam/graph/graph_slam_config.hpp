@@ -18,6 +18,7 @@ struct PreprocessConfig {
   double adaptive_max_length_m = 0.5;      // largest voxel of the adaptive filter (matching points)
   int adaptive_min_num_points = 200;       // the adaptive filter keeps at least this many points
   double adaptive_max_range_m = 50.0;      // points beyond this are not used for matching
+  bool operator==(const PreprocessConfig&) const = default;
 };
 
 // Motion filter: a scan is inserted only after this much motion or time since the last insertion.
@@ -25,6 +26,7 @@ struct MotionFilterConfig {
   double max_time_s = 5.0;
   double max_distance_m = 0.2;
   double max_angle_rad = 0.0174533;  // 1 degree
+  bool operator==(const MotionFilterConfig&) const = default;
 };
 
 // Submaps: probability grids built from a fixed number of range data, two active at a time.
@@ -43,6 +45,7 @@ struct SubmapConfig {
   // Bound on all submaps together: their fine and coarse grids and the loop-closure grids of the
   // finished ones (GraphSlam::AddScan throws GridMemoryError naming the key once they pass it).
   double max_total_memory_mb = 4096.0;
+  bool operator==(const SubmapConfig&) const = default;
 };
 
 // Real-time correlative scan matcher (Olson 2009; Hess et al. Sec. IV-B), run before Ceres.
@@ -52,6 +55,7 @@ struct RealTimeMatcherConfig {
   double angular_search_window_rad = 0.1;   // ~6 degrees
   double translation_delta_cost_weight = 1.0;  // score *= exp(-(w_t·|t| + w_r·|θ|)²)
   double rotation_delta_cost_weight = 1.0;
+  bool operator==(const RealTimeMatcherConfig&) const = default;
 };
 
 // Ceres scan matcher against the submap (Hess et al. Sec. IV-C, eq. (CS)).
@@ -61,6 +65,7 @@ struct CeresMatcherConfig {
   double rotation_weight = 40.0;
   int max_num_iterations = 20;
   double local_min_score = 0.35;  // below: the match is rejected, the odometry prediction is kept
+  bool operator==(const CeresMatcherConfig&) const = default;
 };
 
 // Loop closure: branch-and-bound correlative matching against finished submaps (Hess et al. Sec. V-B/C).
@@ -78,6 +83,7 @@ struct LoopClosureConfig {
   double refine_occupied_space_weight = 20.0;
   double refine_translation_weight = 10.0;
   double refine_rotation_weight = 1.0;
+  bool operator==(const LoopClosureConfig&) const = default;
 };
 
 // Sparse pose graph optimisation (Hess et al. Sec. V-A, SPA). Weights are 1/σ of each residual.
@@ -91,6 +97,7 @@ struct OptimizationConfig {
   double loop_translation_weight = 20.0;  // loop closures (Huber loss)
   double loop_rotation_weight = 50.0;
   double huber_scale = 1.0;
+  bool operator==(const OptimizationConfig&) const = default;
 };
 
 struct GraphSlamConfig {
@@ -112,6 +119,7 @@ struct GraphSlamConfig {
   // and the scan is matched at once, so the scan matcher alone places it.
   double odom_jump_m = 3.0;
   double odom_jump_rad = 2.0;
+  bool operator==(const GraphSlamConfig&) const = default;
 };
 
 // Reads a GraphSlamConfig from a mapping (keys as the struct fields, nested mappings `preprocess`,

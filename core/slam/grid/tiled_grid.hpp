@@ -103,6 +103,7 @@ struct GridConfig {
   float occupied_logodds = 0.0f;  // a cell is occupied (for matching) when its log-odds is above this
   double max_memory_mb = 1024.0;  // bound on live tile storage of all grids sharing a budget; 0 = none
   double max_extent_m = 4000.0;   // bound on the side of the grid's bounding box
+  bool operator==(const GridConfig&) const = default;
 };
 
 // Validates a GridConfig; throws std::invalid_argument naming the field.

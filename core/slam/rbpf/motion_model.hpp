@@ -15,6 +15,7 @@ struct MotionNoise {
   double srt = 0.2;  // rotation std-dev (rad) per metre of translation
   double str = 0.1;  // translation std-dev (m) per radian of rotation
   double stt = 0.2;  // rotation std-dev per radian of rotation
+  bool operator==(const MotionNoise&) const = default;
 };
 
 // Standard deviations of the motion noise in the frame of the previous pose (x, y in m, θ in rad),

@@ -69,6 +69,7 @@ struct RbpfConfig {
   // the same bit for bit for any number.
   int threads = 1;
   std::uint64_t seed = 1;            // random streams derive from (seed, "rbpf")
+  bool operator==(const RbpfConfig&) const = default;
 };
 
 // Throws std::invalid_argument naming the first field out of range.

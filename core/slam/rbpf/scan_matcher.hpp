@@ -30,6 +30,7 @@ struct MatcherConfig {
   // least coarse_point_spacing_m apart (ThinBeams), the finer ones every beam; 0 = GMapping's climb.
   int coarse_levels = 0;
   double coarse_point_spacing_m = 0.1;
+  bool operator==(const MatcherConfig&) const = default;
 };
 
 // End points and unit directions of the beams used for matching, in the laser frame.

@@ -11,10 +11,9 @@ namespace mwf::filter {
 
 FilterConfig LoadFilterConfig(config::MapReader& r) {
   FilterConfig c;
-  r.Optional("zeta_m", c.zeta_m);
-  r.Expect(c.zeta_m > 0.0 && std::isfinite(c.zeta_m), "zeta_m", "a positive number");
+  r.Read("zeta_m", &c.zeta_m, config::Greater(0.0));
   std::string mode = ToString(c.mode);
-  r.Optional("mode", mode);
+  r.Read("mode", &mode);
   if (mode == "people")
     c.mode = FilterMode::kPeople;
   else if (mode == "legs")
@@ -25,6 +24,13 @@ FilterConfig LoadFilterConfig(config::MapReader& r) {
     r.Expect(false, "mode", "one of people, legs, people_and_legs");
   r.Finish();
   return c;
+}
+
+YAML::Node ToYaml(const FilterConfig& c) {
+  YAML::Node n;
+  n["zeta_m"] = config::NumberNode(c.zeta_m);
+  n["mode"] = ToString(c.mode);
+  return n;
 }
 
 std::string ToString(FilterMode mode) {

@@ -26,6 +26,8 @@ struct FilterConfig {
 
 // Reads `zeta_m` (> 0) and `mode` (people | legs | people_and_legs); rejects unknown keys.
 FilterConfig LoadFilterConfig(config::MapReader& reader);
+// The mapping LoadFilterConfig reads, every key written: LoadFilterConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const FilterConfig& c);
 // "people", "legs" or "people_and_legs".
 std::string ToString(FilterMode mode);
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/config/testing/round_trip.hpp"
+
 namespace mwf::filter {
 namespace {
 
@@ -103,6 +105,17 @@ TEST(PeopleFilter, LoadsConfig) {
   const config::Document bad = config::LoadString("mode: everyone\n", "f.yaml");
   config::MapReader rb(bad.root, bad.file);
   EXPECT_THROW(LoadFilterConfig(rb), config::ConfigError);
+}
+
+// ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
+TEST(PeopleFilter, WritesTheConfigKeysItReads) {
+  FilterConfig changed;
+  changed.zeta_m = 0.45;
+  changed.mode = FilterMode::kPeopleAndLegs;
+  for (const FilterConfig& c : {FilterConfig{}, changed}) {
+    const YAML::Node n = ToYaml(c);
+    EXPECT_TRUE(config::testing::ReloadAsText(n, LoadFilterConfig) == c) << YAML::Dump(n);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/testing/round_trip.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/follow/follower_config.hpp"
 #include "core/follow/test_scans.hpp"
@@ -111,6 +112,31 @@ TEST(FollowerConfig, LoadsAndValidates) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("b.yaml:1:21: key 'target.selection': expected one of"), std::string::npos)
         << e.what();
+  }
+}
+
+// ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
+TEST(Follower, ConfigWritesTheKeysItReads) {
+  FollowerConfig changed;
+  changed.follow_distance_m = 1.2;
+  changed.velocity_feedforward = 0.5;
+  changed.linear.kp = 0.7;
+  changed.linear.output_max = 1.1;
+  changed.angular.output_max = 3.0;
+  changed.angular.output_min = -3.0;
+  changed.target.mode = SelectionMode::kGivenPosition;
+  changed.target.given_position = {2.5, -1.0 / 3.0};
+  changed.target.start_standing = false;
+  changed.target.reacquire_timeout_s = 6.0;
+  changed.safety.slow_distance_m = 1.5;
+  for (const FollowerConfig& c : {FollowerConfig{}, changed}) {
+    const YAML::Node n = ToYaml(c);
+    const FollowerConfig back = config::testing::ReloadAsText(n, [](config::MapReader& r) {
+      FollowerConfig b;
+      LoadFollowerConfig(r, b);
+      return b;
+    });
+    EXPECT_TRUE(back == c) << YAML::Dump(n);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <limits>
 
+#include "core/config/testing/round_trip.hpp"
 #include "core/perception/leg_training.hpp"
 #include "core/perception/test_scans.hpp"
 #include "core/types/rng.hpp"
@@ -153,6 +154,20 @@ TEST(PerceptionConfigTest, LoadsAndValidates) {
     auto d = config::LoadString(bad, "bad.yaml");
     config::MapReader rb(d.root, d.file);
     EXPECT_THROW(LoadPerceptionConfig(rb), config::ConfigError) << bad;
+  }
+}
+
+// ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
+TEST(PerceptionConfigTest, WritesTheKeysItReads) {
+  PerceptionConfig changed;
+  changed.cluster_distance_m = 0.1;
+  changed.min_cluster_points = 5;
+  changed.model_path = "models/other.yml.gz";
+  changed.min_cluster_range_m = 0.2;
+  changed.max_cluster_width_m = 0.7;
+  for (const PerceptionConfig& c : {PerceptionConfig{}, changed}) {
+    const YAML::Node n = ToYaml(c);
+    EXPECT_TRUE(config::testing::ReloadAsText(n, LoadPerceptionConfig) == c) << YAML::Dump(n);
   }
 }
 

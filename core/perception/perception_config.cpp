@@ -7,25 +7,30 @@ namespace mwf::perception {
 
 PerceptionConfig LoadPerceptionConfig(config::MapReader& reader) {
   PerceptionConfig c;
-  reader.Optional("cluster_distance_m", c.cluster_distance_m);
-  reader.Optional("min_cluster_points", c.min_cluster_points);
-  reader.Optional("min_confidence", c.min_confidence);
-  reader.Optional("model_path", c.model_path);
-  reader.Optional("min_cluster_range_m", c.min_cluster_range_m);
-  reader.Optional("max_cluster_range_m", c.max_cluster_range_m);
-  reader.Optional("max_cluster_width_m", c.max_cluster_width_m);
-  reader.Expect(std::isfinite(c.cluster_distance_m) && c.cluster_distance_m > 0.0, "cluster_distance_m",
-                "a distance > 0 m");
-  reader.Expect(c.min_cluster_points >= 1, "min_cluster_points", "a whole number >= 1");
-  reader.Expect(c.min_confidence >= 0.0 && c.min_confidence <= 1.0, "min_confidence", "a fraction in [0, 1]");
-  reader.Expect(std::isfinite(c.min_cluster_range_m) && c.min_cluster_range_m >= 0.0, "min_cluster_range_m",
-                "a distance >= 0 m");
-  reader.Expect(std::isfinite(c.max_cluster_range_m) && c.max_cluster_range_m > c.min_cluster_range_m,
-                "max_cluster_range_m", "a distance greater than min_cluster_range_m");
-  reader.Expect(std::isfinite(c.max_cluster_width_m) && c.max_cluster_width_m > 0.0, "max_cluster_width_m",
-                "a width > 0 m");
+  reader.Read("cluster_distance_m", &c.cluster_distance_m, config::Greater(0.0));
+  reader.Read("min_cluster_points", &c.min_cluster_points, config::AtLeast(1));
+  reader.Read("min_confidence", &c.min_confidence, config::InRange(0.0, 1.0));
+  reader.Read("model_path", &c.model_path);
+  reader.Read("min_cluster_range_m", &c.min_cluster_range_m, config::AtLeast(0.0));
+  reader.Read("max_cluster_range_m", &c.max_cluster_range_m);
+  reader.Expect(c.max_cluster_range_m > c.min_cluster_range_m, "max_cluster_range_m",
+                "a distance greater than min_cluster_range_m");
+  reader.Read("max_cluster_width_m", &c.max_cluster_width_m, config::Greater(0.0));
   reader.Finish();
   return c;
+}
+
+YAML::Node ToYaml(const PerceptionConfig& c) {
+  using config::NumberNode;
+  YAML::Node n;
+  n["cluster_distance_m"] = NumberNode(c.cluster_distance_m);
+  n["min_cluster_points"] = c.min_cluster_points;
+  n["min_confidence"] = NumberNode(c.min_confidence);
+  n["model_path"] = c.model_path;
+  n["min_cluster_range_m"] = NumberNode(c.min_cluster_range_m);
+  n["max_cluster_range_m"] = NumberNode(c.max_cluster_range_m);
+  n["max_cluster_width_m"] = NumberNode(c.max_cluster_width_m);
+  return n;
 }
 
 bool ShouldClassify(const PerceptionConfig& config, double centre_range_m, double width_m) {

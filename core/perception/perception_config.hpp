@@ -32,6 +32,8 @@ bool ShouldClassify(const PerceptionConfig& config, double centre_range_m, doubl
 // Reads the keys above from `reader` (a mapping), validates them (α > 0, β ≥ 1, γ in [0, 1],
 // 0 ≤ min range < max range, width > 0) and rejects unknown keys. Throws config::ConfigError naming file:line:key.
 PerceptionConfig LoadPerceptionConfig(config::MapReader& reader);
+// The mapping LoadPerceptionConfig reads, every key written: LoadPerceptionConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const PerceptionConfig& c);
 
 // Folder holding the shipped models (core/perception/models in the source tree).
 std::string ModelDirectory();

@@ -60,5 +60,7 @@ struct TrackerConfig {
 // and `grid: {resolution_m, decay_time_s, occupied_time_s, radius_m}`), keeping defaults for absent
 // keys and rejecting unknown keys and out-of-range values with file:line and the key.
 TrackerConfig LoadTrackerConfig(config::MapReader& reader);
+// The mapping LoadTrackerConfig reads, every key written: LoadTrackerConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const TrackerConfig& c);
 
 }  // namespace mwf::tracking

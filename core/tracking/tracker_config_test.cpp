@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/testing/round_trip.hpp"
+
 namespace mwf::tracking {
 namespace {
 
@@ -60,6 +62,24 @@ TEST(TrackerConfig, ReadsTheInitiationRules) {
   // The dead band matters only for path_length: a small δ is fine with displacement.
   EXPECT_EQ(Load("motion: displacement\ndelta_m: 0.08\n").delta_m, 0.08);
   EXPECT_THROW(Load("delta_m: 0.08\n"), config::ConfigError);  // below the 0.1 m dead band
+}
+
+// ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
+TEST(TrackerConfig, WritesTheKeysItReads) {
+  TrackerConfig changed;
+  changed.kalman.q = 0.07;
+  changed.kalman.reference_period_s = 0.1;
+  changed.delta_m = 0.3;
+  changed.motion = InitiationMotion::kDisplacement;
+  changed.weak_detections_continue = false;
+  changed.c_min = 0.2;
+  changed.gate_m = 1.0 / 3.0;
+  changed.expected_min_pair_s = 0.0;
+  changed.grid.radius_m = 12.5;
+  for (const TrackerConfig& c : {TrackerConfig{}, changed}) {
+    const YAML::Node n = ToYaml(c);
+    EXPECT_TRUE(config::testing::ReloadAsText(n, LoadTrackerConfig) == c) << YAML::Dump(n);
+  }
 }
 
 }  // namespace

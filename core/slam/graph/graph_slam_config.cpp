@@ -8,94 +8,87 @@
 namespace mwf::slam::graph {
 namespace {
 
+using config::InRange;
 using config::MapReader;
 
-// Reads `key` when present and checks lo <= value <= hi (inclusive).
-template <class T>
-void Read(MapReader& r, const std::string& key, T& value, T lo, T hi) {
-  r.Optional(key, value);
-  r.Expect(std::isfinite(static_cast<double>(value)) && value >= lo && value <= hi, key,
-           "a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
-
 void ReadPreprocess(MapReader r, PreprocessConfig& c) {
-  Read(r, "min_range_m", c.min_range_m, 0.0, 1e3);
-  Read(r, "max_range_m", c.max_range_m, 0.0, 1e3);
+  r.Read("min_range_m", &c.min_range_m, InRange(0.0, 1e3));
+  r.Read("max_range_m", &c.max_range_m, InRange(0.0, 1e3));
   r.Expect(c.max_range_m > c.min_range_m, "max_range_m", "a value greater than min_range_m");
-  Read(r, "missing_data_ray_length_m", c.missing_data_ray_length_m, 0.0, 1e3);
-  Read(r, "voxel_filter_size_m", c.voxel_filter_size_m, 0.0, 10.0);
-  Read(r, "adaptive_max_length_m", c.adaptive_max_length_m, 1e-3, 10.0);
-  Read(r, "adaptive_min_num_points", c.adaptive_min_num_points, 1, 100000);
-  Read(r, "adaptive_max_range_m", c.adaptive_max_range_m, 0.01, 1e3);
+  r.Read("missing_data_ray_length_m", &c.missing_data_ray_length_m, InRange(0.0, 1e3));
+  r.Read("voxel_filter_size_m", &c.voxel_filter_size_m, InRange(0.0, 10.0));
+  r.Read("adaptive_max_length_m", &c.adaptive_max_length_m, InRange(1e-3, 10.0));
+  r.Read("adaptive_min_num_points", &c.adaptive_min_num_points, InRange(1, 100000));
+  r.Read("adaptive_max_range_m", &c.adaptive_max_range_m, InRange(0.01, 1e3));
   r.Finish();
 }
 
 void ReadMotionFilter(MapReader r, MotionFilterConfig& c) {
-  Read(r, "max_time_s", c.max_time_s, 0.0, 1e6);
-  Read(r, "max_distance_m", c.max_distance_m, 0.0, 1e3);
-  Read(r, "max_angle_rad", c.max_angle_rad, 0.0, 2 * M_PI);
+  r.Read("max_time_s", &c.max_time_s, InRange(0.0, 1e6));
+  r.Read("max_distance_m", &c.max_distance_m, InRange(0.0, 1e3));
+  r.Read("max_angle_rad", &c.max_angle_rad, InRange(0.0, 2 * M_PI));
   r.Finish();
 }
 
 void ReadSubmaps(MapReader r, SubmapConfig& c) {
-  Read(r, "resolution_m", c.resolution_m, 1e-3, 1.0);
-  Read(r, "coarse_resolution_m", c.coarse_resolution_m, 1e-3, 2.0);
+  r.Read("resolution_m", &c.resolution_m, InRange(1e-3, 1.0));
+  r.Read("coarse_resolution_m", &c.coarse_resolution_m, InRange(1e-3, 2.0));
   r.Expect(c.coarse_resolution_m >= c.resolution_m, "coarse_resolution_m", "a value >= resolution_m");
-  Read(r, "num_range_data", c.num_range_data, 1, 100000);
-  Read(r, "hit_probability", c.hit_probability, 0.5001, 0.99);
-  Read(r, "miss_probability", c.miss_probability, 0.01, 0.4999);
-  Read(r, "min_probability", c.min_probability, 0.01, 0.49);
-  Read(r, "max_probability", c.max_probability, 0.51, 0.99);
-  Read(r, "max_extent_m", c.max_extent_m, 1.0, 1e5);
-  Read(r, "max_grid_memory_mb", c.max_grid_memory_mb, 1.0, 1e6);
-  Read(r, "max_total_memory_mb", c.max_total_memory_mb, 1.0, 1e7);
+  r.Read("num_range_data", &c.num_range_data, InRange(1, 100000));
+  r.Read("hit_probability", &c.hit_probability, InRange(0.5001, 0.99));
+  r.Read("miss_probability", &c.miss_probability, InRange(0.01, 0.4999));
+  r.Read("min_probability", &c.min_probability, InRange(0.01, 0.49));
+  r.Read("max_probability", &c.max_probability, InRange(0.51, 0.99));
+  r.Read("max_extent_m", &c.max_extent_m, InRange(1.0, 1e5));
+  r.Read("max_grid_memory_mb", &c.max_grid_memory_mb, InRange(1.0, 1e6));
+  r.Read("max_total_memory_mb", &c.max_total_memory_mb, InRange(1.0, 1e7));
   r.Finish();
 }
 
 void ReadRealTime(MapReader r, RealTimeMatcherConfig& c) {
-  r.Optional("enabled", c.enabled);
-  Read(r, "linear_search_window_m", c.linear_search_window_m, 0.0, 5.0);
-  Read(r, "angular_search_window_rad", c.angular_search_window_rad, 0.0, M_PI);
-  Read(r, "translation_delta_cost_weight", c.translation_delta_cost_weight, 0.0, 1e6);
-  Read(r, "rotation_delta_cost_weight", c.rotation_delta_cost_weight, 0.0, 1e6);
+  r.Read("enabled", &c.enabled);
+  r.Read("linear_search_window_m", &c.linear_search_window_m, InRange(0.0, 5.0));
+  r.Read("angular_search_window_rad", &c.angular_search_window_rad, InRange(0.0, M_PI));
+  r.Read("translation_delta_cost_weight", &c.translation_delta_cost_weight, InRange(0.0, 1e6));
+  r.Read("rotation_delta_cost_weight", &c.rotation_delta_cost_weight, InRange(0.0, 1e6));
   r.Finish();
 }
 
 void ReadCeres(MapReader r, CeresMatcherConfig& c) {
-  Read(r, "occupied_space_weight", c.occupied_space_weight, 1e-6, 1e6);
-  Read(r, "translation_weight", c.translation_weight, 0.0, 1e6);
-  Read(r, "rotation_weight", c.rotation_weight, 0.0, 1e6);
-  Read(r, "max_num_iterations", c.max_num_iterations, 1, 1000);
-  Read(r, "local_min_score", c.local_min_score, 0.0, 1.0);
+  r.Read("occupied_space_weight", &c.occupied_space_weight, InRange(1e-6, 1e6));
+  r.Read("translation_weight", &c.translation_weight, InRange(0.0, 1e6));
+  r.Read("rotation_weight", &c.rotation_weight, InRange(0.0, 1e6));
+  r.Read("max_num_iterations", &c.max_num_iterations, InRange(1, 1000));
+  r.Read("local_min_score", &c.local_min_score, InRange(0.0, 1.0));
   r.Finish();
 }
 
 void ReadLoop(MapReader r, LoopClosureConfig& c) {
-  r.Optional("enabled", c.enabled);
-  Read(r, "linear_search_window_m", c.linear_search_window_m, 0.0, 100.0);
-  Read(r, "angular_search_window_rad", c.angular_search_window_rad, 0.0, M_PI);
-  Read(r, "branch_and_bound_depth", c.branch_and_bound_depth, 1, 12);
-  Read(r, "min_score", c.min_score, 0.0, 1.0);
-  Read(r, "max_constraint_distance_m", c.max_constraint_distance_m, 0.0, 1e4);
-  Read(r, "sample_every_n", c.sample_every_n, 1, 100000);
-  Read(r, "global_search_every_n_nodes", c.global_search_every_n_nodes, 0, 1000000);
-  Read(r, "global_min_score", c.global_min_score, 0.0, 1.0);
-  Read(r, "refine_occupied_space_weight", c.refine_occupied_space_weight, 0.0, 1e9);
-  Read(r, "refine_translation_weight", c.refine_translation_weight, 0.0, 1e9);
-  Read(r, "refine_rotation_weight", c.refine_rotation_weight, 0.0, 1e9);
+  r.Read("enabled", &c.enabled);
+  r.Read("linear_search_window_m", &c.linear_search_window_m, InRange(0.0, 100.0));
+  r.Read("angular_search_window_rad", &c.angular_search_window_rad, InRange(0.0, M_PI));
+  r.Read("branch_and_bound_depth", &c.branch_and_bound_depth, InRange(1, 12));
+  r.Read("min_score", &c.min_score, InRange(0.0, 1.0));
+  r.Read("max_constraint_distance_m", &c.max_constraint_distance_m, InRange(0.0, 1e4));
+  r.Read("sample_every_n", &c.sample_every_n, InRange(1, 100000));
+  r.Read("global_search_every_n_nodes", &c.global_search_every_n_nodes, InRange(0, 1000000));
+  r.Read("global_min_score", &c.global_min_score, InRange(0.0, 1.0));
+  r.Read("refine_occupied_space_weight", &c.refine_occupied_space_weight, InRange(0.0, 1e9));
+  r.Read("refine_translation_weight", &c.refine_translation_weight, InRange(0.0, 1e9));
+  r.Read("refine_rotation_weight", &c.refine_rotation_weight, InRange(0.0, 1e9));
   r.Finish();
 }
 
 void ReadOptimization(MapReader r, OptimizationConfig& c) {
-  Read(r, "optimize_every_n_nodes", c.optimize_every_n_nodes, 0, 1000000);
-  Read(r, "max_num_iterations", c.max_num_iterations, 1, 10000);
-  Read(r, "intra_translation_weight", c.intra_translation_weight, 0.0, 1e9);
-  Read(r, "intra_rotation_weight", c.intra_rotation_weight, 0.0, 1e9);
-  Read(r, "consecutive_translation_weight", c.consecutive_translation_weight, 0.0, 1e9);
-  Read(r, "consecutive_rotation_weight", c.consecutive_rotation_weight, 0.0, 1e9);
-  Read(r, "loop_translation_weight", c.loop_translation_weight, 0.0, 1e9);
-  Read(r, "loop_rotation_weight", c.loop_rotation_weight, 0.0, 1e9);
-  Read(r, "huber_scale", c.huber_scale, 1e-9, 1e9);
+  r.Read("optimize_every_n_nodes", &c.optimize_every_n_nodes, InRange(0, 1000000));
+  r.Read("max_num_iterations", &c.max_num_iterations, InRange(1, 10000));
+  r.Read("intra_translation_weight", &c.intra_translation_weight, InRange(0.0, 1e9));
+  r.Read("intra_rotation_weight", &c.intra_rotation_weight, InRange(0.0, 1e9));
+  r.Read("consecutive_translation_weight", &c.consecutive_translation_weight, InRange(0.0, 1e9));
+  r.Read("consecutive_rotation_weight", &c.consecutive_rotation_weight, InRange(0.0, 1e9));
+  r.Read("loop_translation_weight", &c.loop_translation_weight, InRange(0.0, 1e9));
+  r.Read("loop_rotation_weight", &c.loop_rotation_weight, InRange(0.0, 1e9));
+  r.Read("huber_scale", &c.huber_scale, InRange(1e-9, 1e9));
   r.Finish();
 }
 
@@ -103,11 +96,9 @@ void ReadOptimization(MapReader r, OptimizationConfig& c) {
 
 GraphSlamConfig LoadGraphSlamConfig(config::MapReader& r) {
   GraphSlamConfig c;
-  if (r.Has("laser_in_base")) {
-    std::vector<double> v;
-    r.Optional("laser_in_base", v);
-    r.Expect(v.size() == 3 && std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]), "laser_in_base",
-             "[x, y, theta] (three numbers)");
+  std::vector<double> v;
+  if (r.Read("laser_in_base", &v)) {
+    r.Expect(v.size() == 3, "laser_in_base", "[x, y, theta] (three numbers)");
     c.laser_in_base = {v[0], v[1], v[2]};
   }
   ReadPreprocess(r.Child("preprocess"), c.preprocess);
@@ -117,13 +108,106 @@ GraphSlamConfig LoadGraphSlamConfig(config::MapReader& r) {
   ReadCeres(r.Child("ceres_matcher"), c.ceres_matcher);
   ReadLoop(r.Child("loop_closure"), c.loop_closure);
   ReadOptimization(r.Child("optimization"), c.optimization);
-  Read(r, "map_resolution_m", c.map_resolution_m, 1e-3, 1.0);
-  Read(r, "match_interval_s", c.match_interval_s, 0.0, 10.0);
-  Read(r, "odom_jump_m", c.odom_jump_m, 1e-3, 1e6);
-  Read(r, "odom_jump_rad", c.odom_jump_rad, 1e-3, 2 * M_PI);
+  r.Read("map_resolution_m", &c.map_resolution_m, InRange(1e-3, 1.0));
+  r.Read("match_interval_s", &c.match_interval_s, InRange(0.0, 10.0));
+  r.Read("odom_jump_m", &c.odom_jump_m, InRange(1e-3, 1e6));
+  r.Read("odom_jump_rad", &c.odom_jump_rad, InRange(1e-3, 2 * M_PI));
   r.Finish();
   ValidateGraphSlamConfig(c);
   return c;
+}
+
+YAML::Node ToYaml(const GraphSlamConfig& c) {
+  using config::NumberNode;
+  YAML::Node n;
+  YAML::Node mount(YAML::NodeType::Sequence);
+  for (const double v : {c.laser_in_base.x, c.laser_in_base.y, c.laser_in_base.theta}) mount.push_back(NumberNode(v));
+  mount.SetStyle(YAML::EmitterStyle::Flow);
+  n["laser_in_base"] = mount;
+  {
+    const PreprocessConfig& x = c.preprocess;
+    YAML::Node s = n["preprocess"];
+    s["min_range_m"] = NumberNode(x.min_range_m);
+    s["max_range_m"] = NumberNode(x.max_range_m);
+    s["missing_data_ray_length_m"] = NumberNode(x.missing_data_ray_length_m);
+    s["voxel_filter_size_m"] = NumberNode(x.voxel_filter_size_m);
+    s["adaptive_max_length_m"] = NumberNode(x.adaptive_max_length_m);
+    s["adaptive_min_num_points"] = x.adaptive_min_num_points;
+    s["adaptive_max_range_m"] = NumberNode(x.adaptive_max_range_m);
+  }
+  {
+    const MotionFilterConfig& x = c.motion_filter;
+    YAML::Node s = n["motion_filter"];
+    s["max_time_s"] = NumberNode(x.max_time_s);
+    s["max_distance_m"] = NumberNode(x.max_distance_m);
+    s["max_angle_rad"] = NumberNode(x.max_angle_rad);
+  }
+  {
+    const SubmapConfig& x = c.submaps;
+    YAML::Node s = n["submaps"];
+    s["resolution_m"] = NumberNode(x.resolution_m);
+    s["coarse_resolution_m"] = NumberNode(x.coarse_resolution_m);
+    s["num_range_data"] = x.num_range_data;
+    s["hit_probability"] = NumberNode(x.hit_probability);
+    s["miss_probability"] = NumberNode(x.miss_probability);
+    s["min_probability"] = NumberNode(x.min_probability);
+    s["max_probability"] = NumberNode(x.max_probability);
+    s["max_extent_m"] = NumberNode(x.max_extent_m);
+    s["max_grid_memory_mb"] = NumberNode(x.max_grid_memory_mb);
+    s["max_total_memory_mb"] = NumberNode(x.max_total_memory_mb);
+  }
+  {
+    const RealTimeMatcherConfig& x = c.real_time_matcher;
+    YAML::Node s = n["real_time_matcher"];
+    s["enabled"] = x.enabled;
+    s["linear_search_window_m"] = NumberNode(x.linear_search_window_m);
+    s["angular_search_window_rad"] = NumberNode(x.angular_search_window_rad);
+    s["translation_delta_cost_weight"] = NumberNode(x.translation_delta_cost_weight);
+    s["rotation_delta_cost_weight"] = NumberNode(x.rotation_delta_cost_weight);
+  }
+  {
+    const CeresMatcherConfig& x = c.ceres_matcher;
+    YAML::Node s = n["ceres_matcher"];
+    s["occupied_space_weight"] = NumberNode(x.occupied_space_weight);
+    s["translation_weight"] = NumberNode(x.translation_weight);
+    s["rotation_weight"] = NumberNode(x.rotation_weight);
+    s["max_num_iterations"] = x.max_num_iterations;
+    s["local_min_score"] = NumberNode(x.local_min_score);
+  }
+  {
+    const LoopClosureConfig& x = c.loop_closure;
+    YAML::Node s = n["loop_closure"];
+    s["enabled"] = x.enabled;
+    s["linear_search_window_m"] = NumberNode(x.linear_search_window_m);
+    s["angular_search_window_rad"] = NumberNode(x.angular_search_window_rad);
+    s["branch_and_bound_depth"] = x.branch_and_bound_depth;
+    s["min_score"] = NumberNode(x.min_score);
+    s["max_constraint_distance_m"] = NumberNode(x.max_constraint_distance_m);
+    s["sample_every_n"] = x.sample_every_n;
+    s["global_search_every_n_nodes"] = x.global_search_every_n_nodes;
+    s["global_min_score"] = NumberNode(x.global_min_score);
+    s["refine_occupied_space_weight"] = NumberNode(x.refine_occupied_space_weight);
+    s["refine_translation_weight"] = NumberNode(x.refine_translation_weight);
+    s["refine_rotation_weight"] = NumberNode(x.refine_rotation_weight);
+  }
+  {
+    const OptimizationConfig& x = c.optimization;
+    YAML::Node s = n["optimization"];
+    s["optimize_every_n_nodes"] = x.optimize_every_n_nodes;
+    s["max_num_iterations"] = x.max_num_iterations;
+    s["intra_translation_weight"] = NumberNode(x.intra_translation_weight);
+    s["intra_rotation_weight"] = NumberNode(x.intra_rotation_weight);
+    s["consecutive_translation_weight"] = NumberNode(x.consecutive_translation_weight);
+    s["consecutive_rotation_weight"] = NumberNode(x.consecutive_rotation_weight);
+    s["loop_translation_weight"] = NumberNode(x.loop_translation_weight);
+    s["loop_rotation_weight"] = NumberNode(x.loop_rotation_weight);
+    s["huber_scale"] = NumberNode(x.huber_scale);
+  }
+  n["map_resolution_m"] = NumberNode(c.map_resolution_m);
+  n["match_interval_s"] = NumberNode(c.match_interval_s);
+  n["odom_jump_m"] = NumberNode(c.odom_jump_m);
+  n["odom_jump_rad"] = NumberNode(c.odom_jump_rad);
+  return n;
 }
 
 void ValidateGraphSlamConfig(const GraphSlamConfig& c) {

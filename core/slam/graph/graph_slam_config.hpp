@@ -126,6 +126,8 @@ struct GraphSlamConfig {
 // `motion_filter`, `submaps`, `real_time_matcher`, `ceres_matcher`, `loop_closure`, `optimization`;
 // `laser_in_base: [x, y, theta]`), starting from the defaults; throws ConfigError on bad values.
 GraphSlamConfig LoadGraphSlamConfig(config::MapReader& reader);
+// The mapping LoadGraphSlamConfig reads, every key written: LoadGraphSlamConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const GraphSlamConfig& c);
 
 // Throws ConfigError (without a file position) naming the key, its value and the allowed range when
 // a value is out of it. The one check of a final config: LoadGraphSlamConfig, the command line's

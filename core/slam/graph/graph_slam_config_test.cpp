@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "core/config/testing/round_trip.hpp"
 #include "core/slam/graph/graph_slam.hpp"
 
 namespace mwf::slam::graph {
@@ -113,6 +114,25 @@ TEST(GraphSlamConfig, OdometryJumpAndGridBoundKeys) {
   EXPECT_NE(ErrorOf("submaps:\n  max_grid_memory_mb: 0\n").find("submaps.max_grid_memory_mb"), std::string::npos);
   EXPECT_NE(ErrorOf("submaps:\n  max_total_memory_mb: 0.5\n").find("submaps.max_total_memory_mb"), std::string::npos);
   EXPECT_NE(ErrorOf("laser_in_base: [.nan, 0, 0]\n").find("laser_in_base"), std::string::npos);
+}
+
+// ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
+TEST(GraphSlamConfig, WritesTheKeysItReads) {
+  GraphSlamConfig changed;
+  changed.laser_in_base = {0.25, -0.01, 1.0 / 3.0};
+  changed.preprocess.adaptive_min_num_points = 150;
+  changed.motion_filter.max_angle_rad = 0.02;
+  changed.submaps.resolution_m = 0.05;
+  changed.submaps.coarse_resolution_m = 0.1;
+  changed.real_time_matcher.enabled = false;
+  changed.ceres_matcher.max_num_iterations = 10;
+  changed.loop_closure.global_search_every_n_nodes = 0;
+  changed.optimization.huber_scale = 0.5;
+  changed.match_interval_s = 0.0;
+  for (const GraphSlamConfig& c : {GraphSlamConfig{}, changed}) {
+    const YAML::Node n = ToYaml(c);
+    EXPECT_TRUE(config::testing::ReloadAsText(n, LoadGraphSlamConfig) == c) << YAML::Dump(n);
+  }
 }
 
 }  // namespace

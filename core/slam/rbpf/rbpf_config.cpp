@@ -151,4 +151,62 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
   return c;
 }
 
+YAML::Node ToYaml(const RbpfConfig& c) {
+  using config::NumberNode;
+  YAML::Node n;
+  n["particles"] = c.particles;
+  n["proposal"] = ToString(c.proposal);
+  n["proposal_step_m"] = NumberNode(c.proposal_step_m);
+  n["proposal_step_rad"] = NumberNode(c.proposal_step_rad);
+  YAML::Node g = n["grid"];
+  g["resolution_m"] = NumberNode(c.grid.resolution_m);
+  g["hit_logodds"] = NumberNode(c.grid.hit_logodds);
+  g["miss_logodds"] = NumberNode(c.grid.miss_logodds);
+  g["clamp_logodds"] = NumberNode(c.grid.clamp_logodds);
+  g["occupied_logodds"] = NumberNode(c.grid.occupied_logodds);
+  g["max_memory_mb"] = NumberNode(c.grid.max_memory_mb);
+  g["max_extent_m"] = NumberNode(c.grid.max_extent_m);
+  YAML::Node m = n["matcher"];
+  m["sigma"] = NumberNode(c.matcher.sigma);
+  m["kernel_size"] = c.matcher.kernel_size;
+  m["lstep"] = NumberNode(c.matcher.lstep);
+  m["astep"] = NumberNode(c.matcher.astep);
+  m["iterations"] = c.matcher.iterations;
+  m["lsigma"] = NumberNode(c.matcher.lsigma);
+  m["null_likelihood"] = NumberNode(c.matcher.null_likelihood);
+  m["free_check"] = c.matcher.free_check;
+  m["coarse_levels"] = c.matcher.coarse_levels;
+  m["coarse_point_spacing_m"] = NumberNode(c.matcher.coarse_point_spacing_m);
+  YAML::Node noise = n["motion"];
+  noise["srr"] = NumberNode(c.motion.srr);
+  noise["srt"] = NumberNode(c.motion.srt);
+  noise["str"] = NumberNode(c.motion.str);
+  noise["stt"] = NumberNode(c.motion.stt);
+  n["ogain"] = NumberNode(c.ogain);
+  n["lskip"] = c.lskip;
+  n["match_point_spacing_m"] = NumberNode(c.match_point_spacing_m);
+  n["minimum_score"] = NumberNode(c.minimum_score);
+  n["motion_prior_weight"] = NumberNode(c.motion_prior_weight);
+  n["linear_update_m"] = NumberNode(c.linear_update_m);
+  n["angular_update_rad"] = NumberNode(c.angular_update_rad);
+  n["temporal_update_s"] = NumberNode(c.temporal_update_s);
+  n["resample_threshold"] = NumberNode(c.resample_threshold);
+  n["max_range_m"] = NumberNode(c.max_range_m);
+  n["max_urange_m"] = NumberNode(c.max_urange_m);
+  YAML::Node mount(YAML::NodeType::Sequence);
+  for (const double v : {c.laser_pose_on_base.x, c.laser_pose_on_base.y, c.laser_pose_on_base.theta})
+    mount.push_back(NumberNode(v));
+  mount.SetStyle(YAML::EmitterStyle::Flow);
+  n["laser_pose_on_base"] = mount;
+  n["odom_jump_m"] = NumberNode(c.odom_jump_m);
+  n["odom_jump_rad"] = NumberNode(c.odom_jump_rad);
+  n["jump_sigma_xy_m"] = NumberNode(c.jump_sigma_xy_m);
+  n["jump_sigma_theta_rad"] = NumberNode(c.jump_sigma_theta_rad);
+  n["missing_sigma_xy_m"] = NumberNode(c.missing_sigma_xy_m);
+  n["missing_sigma_theta_rad"] = NumberNode(c.missing_sigma_theta_rad);
+  n["threads"] = c.threads;
+  n["seed"] = c.seed;
+  return n;
+}
+
 }  // namespace mwf::slam::rbpf

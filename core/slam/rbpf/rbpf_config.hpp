@@ -79,5 +79,7 @@ void CheckRbpfConfig(const RbpfConfig& c);
 // `laser_pose_on_base: [x, y, theta]`), starting from `defaults`; unknown keys and bad values throw
 // config::ConfigError naming file:line:col and key.
 RbpfConfig LoadRbpfConfig(config::MapReader& reader, const RbpfConfig& defaults = {});
+// The mapping LoadRbpfConfig reads, every key written: LoadRbpfConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const RbpfConfig& c);
 
 }  // namespace mwf::slam::rbpf

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/testing/round_trip.hpp"
+
 namespace mwf::slam::rbpf {
 namespace {
 
@@ -98,6 +100,27 @@ TEST(RbpfConfig, ErrorsNameFileLineAndKey) {
   bad.motion_prior_weight = std::nan("");
   EXPECT_THROW(CheckRbpfConfig(bad), std::invalid_argument);
   EXPECT_THROW(Load("grid: {occupied_logodds: 6}\n"), config::ConfigError);
+}
+
+// ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
+TEST(RbpfConfig, WritesTheKeysItReads) {
+  RbpfConfig changed;
+  changed.particles = 12;
+  changed.proposal = Proposal::kGmapping;
+  changed.grid.resolution_m = 0.05;
+  changed.grid.miss_logodds = -0.4f;
+  changed.matcher.free_check = false;
+  changed.matcher.coarse_levels = 2;
+  changed.motion.stt = 0.05;
+  changed.temporal_update_s = 2.5;
+  changed.laser_pose_on_base = {0.2, 0.0, 1.0 / 3.0};
+  changed.threads = 2;
+  changed.seed = 18446744073709551615u;
+  for (const RbpfConfig& c : {RbpfConfig{}, changed}) {
+    const YAML::Node n = ToYaml(c);
+    const RbpfConfig back = config::testing::ReloadAsText(n, [](config::MapReader& r) { return LoadRbpfConfig(r); });
+    EXPECT_TRUE(back == c) << YAML::Dump(n);
+  }
 }
 
 }  // namespace

@@ -60,16 +60,13 @@ void CheckRbpfConfig(const RbpfConfig& c) {
 }
 
 RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
+  using config::AtLeast;
+  using config::Greater;
+  using config::InRange;
   RbpfConfig c = defaults;
-  auto positive = [&r](const std::string& key, double& v) {
-    if (r.Optional(key, v)) r.Expect(v > 0, key, "a number > 0");
-  };
-  auto non_negative = [&r](config::MapReader& rr, const std::string& key, double& v) {
-    if (rr.Optional(key, v)) rr.Expect(v >= 0, key, "a number >= 0");
-  };
-  if (r.Optional("particles", c.particles)) r.Expect(c.particles >= 1 && c.particles <= 10000, "particles", "a whole number in [1, 10000]");
+  r.Read("particles", &c.particles, InRange(1, 10000));
   std::string proposal = ToString(c.proposal);
-  if (r.Optional("proposal", proposal)) {
+  if (r.Read("proposal", &proposal)) {
     if (proposal == "gaussian")
       c.proposal = Proposal::kGaussian;
     else if (proposal == "gmapping")
@@ -77,75 +74,65 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
     else
       r.Expect(false, "proposal", "one of gaussian, gmapping");
   }
-  non_negative(r, "proposal_step_m", c.proposal_step_m);
-  non_negative(r, "proposal_step_rad", c.proposal_step_rad);
+  r.Read("proposal_step_m", &c.proposal_step_m, AtLeast(0.0));
+  r.Read("proposal_step_rad", &c.proposal_step_rad, AtLeast(0.0));
   {
     config::MapReader g = r.Child("grid");
-    if (g.Optional("resolution_m", c.grid.resolution_m))
-      g.Expect(c.grid.resolution_m >= 1e-3 && c.grid.resolution_m <= 10, "resolution_m", "a number in [0.001, 10]");
-    if (g.Optional("hit_logodds", c.grid.hit_logodds)) g.Expect(c.grid.hit_logodds > 0, "hit_logodds", "a number > 0");
-    if (g.Optional("miss_logodds", c.grid.miss_logodds)) g.Expect(c.grid.miss_logodds < 0, "miss_logodds", "a number < 0");
-    if (g.Optional("clamp_logodds", c.grid.clamp_logodds)) g.Expect(c.grid.clamp_logodds > 0, "clamp_logodds", "a number > 0");
-    if (g.Optional("occupied_logodds", c.grid.occupied_logodds))
-      g.Expect(std::abs(c.grid.occupied_logodds) < c.grid.clamp_logodds, "occupied_logodds",
-               "a number strictly between -clamp_logodds and clamp_logodds");
-    non_negative(g, "max_memory_mb", c.grid.max_memory_mb);
-    if (g.Optional("max_extent_m", c.grid.max_extent_m)) g.Expect(c.grid.max_extent_m > 0, "max_extent_m", "a number > 0");
+    g.Read("resolution_m", &c.grid.resolution_m, InRange(1e-3, 10.0));
+    g.Read("hit_logodds", &c.grid.hit_logodds, Greater(0.0));
+    g.Read("miss_logodds", &c.grid.miss_logodds, config::Below(0.0));
+    g.Read("clamp_logodds", &c.grid.clamp_logodds, Greater(0.0));
+    g.Read("occupied_logodds", &c.grid.occupied_logodds, Greater(-c.grid.clamp_logodds).Below(c.grid.clamp_logodds));
+    g.Read("max_memory_mb", &c.grid.max_memory_mb, AtLeast(0.0));
+    g.Read("max_extent_m", &c.grid.max_extent_m, Greater(0.0));
     g.Finish();
   }
   {
     config::MapReader m = r.Child("matcher");
-    if (m.Optional("sigma", c.matcher.sigma)) m.Expect(c.matcher.sigma > 0, "sigma", "a number > 0");
-    if (m.Optional("kernel_size", c.matcher.kernel_size))
-      m.Expect(c.matcher.kernel_size >= 0 && c.matcher.kernel_size <= 10, "kernel_size", "a whole number in [0, 10]");
-    if (m.Optional("lstep", c.matcher.lstep)) m.Expect(c.matcher.lstep > 0, "lstep", "a number > 0");
-    if (m.Optional("astep", c.matcher.astep)) m.Expect(c.matcher.astep > 0, "astep", "a number > 0");
-    if (m.Optional("iterations", c.matcher.iterations))
-      m.Expect(c.matcher.iterations >= 0 && c.matcher.iterations <= 30, "iterations", "a whole number in [0, 30]");
-    if (m.Optional("lsigma", c.matcher.lsigma)) m.Expect(c.matcher.lsigma > 0, "lsigma", "a number > 0");
-    if (m.Optional("null_likelihood", c.matcher.null_likelihood))
-      m.Expect(c.matcher.null_likelihood <= 0, "null_likelihood", "a number <= 0");
-    m.Optional("free_check", c.matcher.free_check);
-    if (m.Optional("coarse_levels", c.matcher.coarse_levels))
-      m.Expect(c.matcher.coarse_levels >= 0 && c.matcher.coarse_levels <= 31, "coarse_levels", "a whole number in [0, 31]");
-    non_negative(m, "coarse_point_spacing_m", c.matcher.coarse_point_spacing_m);
+    m.Read("sigma", &c.matcher.sigma, Greater(0.0));
+    m.Read("kernel_size", &c.matcher.kernel_size, InRange(0, 10));
+    m.Read("lstep", &c.matcher.lstep, Greater(0.0));
+    m.Read("astep", &c.matcher.astep, Greater(0.0));
+    m.Read("iterations", &c.matcher.iterations, InRange(0, 30));
+    m.Read("lsigma", &c.matcher.lsigma, Greater(0.0));
+    m.Read("null_likelihood", &c.matcher.null_likelihood, config::AtMost(0.0));
+    m.Read("free_check", &c.matcher.free_check);
+    m.Read("coarse_levels", &c.matcher.coarse_levels, InRange(0, 31));
+    m.Read("coarse_point_spacing_m", &c.matcher.coarse_point_spacing_m, AtLeast(0.0));
     m.Finish();
   }
   {
     config::MapReader n = r.Child("motion");
-    non_negative(n, "srr", c.motion.srr);
-    non_negative(n, "srt", c.motion.srt);
-    non_negative(n, "str", c.motion.str);
-    non_negative(n, "stt", c.motion.stt);
+    n.Read("srr", &c.motion.srr, AtLeast(0.0));
+    n.Read("srt", &c.motion.srt, AtLeast(0.0));
+    n.Read("str", &c.motion.str, AtLeast(0.0));
+    n.Read("stt", &c.motion.stt, AtLeast(0.0));
     n.Finish();
   }
-  positive("ogain", c.ogain);
-  if (r.Optional("lskip", c.lskip)) r.Expect(c.lskip >= 0 && c.lskip <= 1000, "lskip", "a whole number in [0, 1000]");
-  non_negative(r, "match_point_spacing_m", c.match_point_spacing_m);
-  r.Optional("minimum_score", c.minimum_score);
-  non_negative(r, "motion_prior_weight", c.motion_prior_weight);
-  non_negative(r, "linear_update_m", c.linear_update_m);
-  non_negative(r, "angular_update_rad", c.angular_update_rad);
-  if (r.Optional("temporal_update_s", c.temporal_update_s))
-    r.Expect(std::isfinite(c.temporal_update_s), "temporal_update_s", "a number (< 0 = never)");
-  if (r.Optional("resample_threshold", c.resample_threshold))
-    r.Expect(c.resample_threshold >= 0 && c.resample_threshold <= 1, "resample_threshold", "a number in [0, 1]");
-  positive("max_range_m", c.max_range_m);
-  positive("max_urange_m", c.max_urange_m);
+  r.Read("ogain", &c.ogain, Greater(0.0));
+  r.Read("lskip", &c.lskip, InRange(0, 1000));
+  r.Read("match_point_spacing_m", &c.match_point_spacing_m, AtLeast(0.0));
+  r.Read("minimum_score", &c.minimum_score);
+  r.Read("motion_prior_weight", &c.motion_prior_weight, AtLeast(0.0));
+  r.Read("linear_update_m", &c.linear_update_m, AtLeast(0.0));
+  r.Read("angular_update_rad", &c.angular_update_rad, AtLeast(0.0));
+  r.Read("temporal_update_s", &c.temporal_update_s);  // < 0 = never
+  r.Read("resample_threshold", &c.resample_threshold, InRange(0.0, 1.0));
+  r.Read("max_range_m", &c.max_range_m, Greater(0.0));
+  r.Read("max_urange_m", &c.max_urange_m, Greater(0.0));
   std::vector<double> mount;
-  if (r.Optional("laser_pose_on_base", mount)) {
+  if (r.Read("laser_pose_on_base", &mount)) {
     r.Expect(mount.size() == 3, "laser_pose_on_base", "a list [x, y, theta] of 3 numbers");
     c.laser_pose_on_base = Pose2{mount[0], mount[1], mount[2]};
   }
-  positive("odom_jump_m", c.odom_jump_m);
-  positive("odom_jump_rad", c.odom_jump_rad);
-  non_negative(r, "jump_sigma_xy_m", c.jump_sigma_xy_m);
-  non_negative(r, "jump_sigma_theta_rad", c.jump_sigma_theta_rad);
-  non_negative(r, "missing_sigma_xy_m", c.missing_sigma_xy_m);
-  non_negative(r, "missing_sigma_theta_rad", c.missing_sigma_theta_rad);
-  if (r.Optional("threads", c.threads))
-    r.Expect(c.threads >= 1 && c.threads <= 256, "threads", "a whole number in [1, 256]");
-  r.Optional("seed", c.seed);
+  r.Read("odom_jump_m", &c.odom_jump_m, Greater(0.0));
+  r.Read("odom_jump_rad", &c.odom_jump_rad, Greater(0.0));
+  r.Read("jump_sigma_xy_m", &c.jump_sigma_xy_m, AtLeast(0.0));
+  r.Read("jump_sigma_theta_rad", &c.jump_sigma_theta_rad, AtLeast(0.0));
+  r.Read("missing_sigma_xy_m", &c.missing_sigma_xy_m, AtLeast(0.0));
+  r.Read("missing_sigma_theta_rad", &c.missing_sigma_theta_rad, AtLeast(0.0));
+  r.Read("threads", &c.threads, InRange(1, 256));
+  r.Read("seed", &c.seed);
   r.Finish();
   CheckRbpfConfig(c);
   return c;

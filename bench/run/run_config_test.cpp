@@ -47,7 +47,7 @@ TEST(RunConfig, SetErrorsNameTheArgument) {
   EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"filter.zeta_m=wide"})); }),
             "--set filter.zeta_m=wide: key 'parameters.filter.zeta_m': expected a number, got 'wide'");
   EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"tracker.delta_m=-1"})); }),
-            "--set tracker.delta_m=-1: key 'parameters.tracker.delta_m': expected a positive number, got '-1'");
+            "--set tracker.delta_m=-1: key 'parameters.tracker.delta_m': expected a number > 0, got '-1'");
   EXPECT_EQ(ErrorOf([] { ResolveRun(Options({"filtr.zeta_m=0.3"})).out_dir; }).rfind("--set filtr.zeta_m=0.3: key 'parameters.filtr': unknown key", 0),
             0u);
   // The back end's parameters are checked by ResolveRun too, before a run folder exists.

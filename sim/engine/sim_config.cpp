@@ -9,19 +9,12 @@ namespace mwf::sim {
 namespace {
 
 DriverConfig LoadDriverConfig(config::MapReader& r, DriverConfig c) {
-  const auto positive = [&r](const char* key, double& v) {
-    r.Optional(key, v);
-    r.Expect(v > 0.0, key, "a number > 0");
-  };
-  positive("lookahead_m", c.lookahead_m);
-  positive("gain_per_s", c.gain_per_s);
-  r.Optional("stop_gap_m", c.stop_gap_m);
-  r.Expect(c.stop_gap_m >= 0.0 && c.stop_gap_m < c.lookahead_m, "stop_gap_m", "a gap in [0, lookahead_m)");
-  positive("turn_in_place_rad", c.turn_in_place_rad);
-  r.Optional("people_stop_distance_m", c.people_stop_distance_m);
-  r.Expect(c.people_stop_distance_m >= 0.0, "people_stop_distance_m", "a distance >= 0");
-  r.Optional("people_stop_half_width_m", c.people_stop_half_width_m);
-  r.Expect(c.people_stop_half_width_m >= 0.0, "people_stop_half_width_m", "a distance >= 0");
+  r.Read("lookahead_m", &c.lookahead_m, config::Greater(0.0));
+  r.Read("gain_per_s", &c.gain_per_s, config::Greater(0.0));
+  r.Read("stop_gap_m", &c.stop_gap_m, config::AtLeast(0.0).Below(c.lookahead_m));  // below lookahead_m
+  r.Read("turn_in_place_rad", &c.turn_in_place_rad, config::Greater(0.0));
+  r.Read("people_stop_distance_m", &c.people_stop_distance_m, config::AtLeast(0.0));
+  r.Read("people_stop_half_width_m", &c.people_stop_half_width_m, config::AtLeast(0.0));
   r.Finish();
   return c;
 }
@@ -42,8 +35,7 @@ SimConfig LoadSimConfig(const YAML::Node& parameters, const std::string& file, S
   config::MapReader params(root, file, "parameters");
   {
     auto r = params.Child("sim");
-    r.Optional("physics_rate_hz", c.physics_rate_hz);
-    r.Expect(c.physics_rate_hz >= 20.0 && c.physics_rate_hz <= 10000.0, "physics_rate_hz", "a rate in [20, 10000] Hz");
+    r.Read("physics_rate_hz", &c.physics_rate_hz, config::InRange(20.0, 10000.0));
     r.Finish();
   }
   {

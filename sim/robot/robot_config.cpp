@@ -1,5 +1,7 @@
 #include "sim/robot/robot_config.hpp"
 
+#include <utility>
+
 namespace mwf::sim {
 
 RobotConfig DingoConfig(BaseType type) {
@@ -18,18 +20,11 @@ BaseType ParseBaseType(const std::string& name, config::MapReader& reader, const
 std::string BaseTypeName(BaseType type) { return type == BaseType::kDingoO ? "dingo-o" : "dingo-d"; }
 
 RobotConfig LoadRobotConfig(config::MapReader& r, RobotConfig c) {
-  const auto positive = [&r](const char* key, double& v) {
-    r.Optional(key, v);
-    r.Expect(v > 0.0, key, "a number > 0");
-  };
-  positive("length_m", c.length_m);
-  positive("width_m", c.width_m);
-  positive("mass_kg", c.mass_kg);
-  positive("max_speed_mps", c.max_speed_mps);
-  positive("max_accel_mps2", c.max_accel_mps2);
-  positive("max_yaw_rate_rps", c.max_yaw_rate_rps);
-  positive("max_yaw_accel_rps2", c.max_yaw_accel_rps2);
-  positive("command_timeout_s", c.command_timeout_s);
+  for (auto [key, value] : {std::pair{"length_m", &c.length_m}, {"width_m", &c.width_m}, {"mass_kg", &c.mass_kg},
+                            {"max_speed_mps", &c.max_speed_mps}, {"max_accel_mps2", &c.max_accel_mps2},
+                            {"max_yaw_rate_rps", &c.max_yaw_rate_rps}, {"max_yaw_accel_rps2", &c.max_yaw_accel_rps2},
+                            {"command_timeout_s", &c.command_timeout_s}})
+    r.Read(key, value, config::Greater(0.0));
   r.Finish();
   return c;
 }

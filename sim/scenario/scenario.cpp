@@ -27,19 +27,6 @@ std::string Num(double v) {
   return s.str();
 }
 
-double NonNegative(MapReader& r, const std::string& key, double def) {
-  double v = def;
-  r.Optional(key, v);
-  r.Expect(v >= 0.0, key, "a number >= 0");
-  return v;
-}
-double Positive(MapReader& r, const std::string& key, double def) {
-  double v = def;
-  r.Optional(key, v);
-  r.Expect(v > 0.0, key, "a positive number");
-  return v;
-}
-
 // A route: a list of [x, y] or {at: [x, y], speed_mps: v, pause_s: t}.
 std::vector<agents::Waypoint> ReadRoute(const YAML::Node& n, const std::string& file, const std::string& key) {
   std::vector<agents::Waypoint> out;
@@ -51,8 +38,8 @@ std::vector<agents::Waypoint> ReadRoute(const YAML::Node& n, const std::string& 
     if (n[i].IsMap()) {
       MapReader r(n[i], file, k);
       w.position = world::ReadPoint(r.Node("at"), file, r.KeyPath("at"));
-      w.speed_mps = NonNegative(r, "speed_mps", 0.0);
-      w.pause_s = NonNegative(r, "pause_s", 0.0);
+      r.Read("speed_mps", &w.speed_mps, config::AtLeast(0.0));
+      r.Read("pause_s", &w.pause_s, config::AtLeast(0.0));
       r.Finish();
     } else {
       w.position = world::ReadPoint(n[i], file, k);
@@ -107,12 +94,12 @@ RobotSpec ReadRobot(MapReader& root, const world::Geometry& g) {
   spec.start = world::ReadPose(start, r.file(), r.KeyPath("start"), false, nullptr);
   MapReader route = r.Child("route");
   RobotRoute& rr = spec.route;
-  rr.cruise_speed_mps = Positive(route, "cruise_speed_mps", rr.cruise_speed_mps);
+  route.Read("cruise_speed_mps", &rr.cruise_speed_mps, config::Greater(0.0));
   route.Expect(rr.cruise_speed_mps <= 1.3, "cruise_speed_mps", "a speed up to the Dingo's 1.3 m/s");
-  rr.accel_mps2 = Positive(route, "accel_mps2", rr.accel_mps2);
+  route.Read("accel_mps2", &rr.accel_mps2, config::Greater(0.0));
   route.Expect(rr.accel_mps2 <= 1.0, "accel_mps2", "an acceleration up to the Dingo's 1.0 m/s^2");
-  rr.turn_radius_m = NonNegative(route, "turn_radius_m", rr.turn_radius_m);
-  rr.lateral_accel_mps2 = Positive(route, "lateral_accel_mps2", rr.lateral_accel_mps2);
+  route.Read("turn_radius_m", &rr.turn_radius_m, config::AtLeast(0.0));
+  route.Read("lateral_accel_mps2", &rr.lateral_accel_mps2, config::Greater(0.0));
   const YAML::Node wps = route.Node("waypoints", false);
   rr.waypoints = ReadRoute(wps, route.file(), route.KeyPath("waypoints"));
   for (std::size_t i = 0; i < rr.waypoints.size(); ++i)
@@ -150,25 +137,25 @@ agents::PersonSpec ReadPerson(const YAML::Node& n, const std::string& file, cons
   const YAML::Node start = r.Node("start");
   bool has_theta = false;
   p.start = world::ReadPose(start, file, r.KeyPath("start"), true, &has_theta);
-  p.speed_mps = Positive(r, "speed_mps", p.speed_mps);
+  r.Read("speed_mps", &p.speed_mps, config::Greater(0.0));
   r.Expect(p.speed_mps <= 2.5, "speed_mps", "a walking speed up to 2.5 m/s");
-  p.accel_mps2 = Positive(r, "accel_mps2", p.accel_mps2);
-  p.turn_radius_m = NonNegative(r, "turn_radius_m", p.turn_radius_m);
-  p.leg_radius_m = Positive(r, "leg_radius_m", p.leg_radius_m);
+  r.Read("accel_mps2", &p.accel_mps2, config::Greater(0.0));
+  r.Read("turn_radius_m", &p.turn_radius_m, config::AtLeast(0.0));
+  r.Read("leg_radius_m", &p.leg_radius_m, config::Greater(0.0));
   r.Expect(p.leg_radius_m >= 0.03 && p.leg_radius_m <= 0.12, "leg_radius_m", "a leg radius from 0.03 to 0.12 m");
-  p.hip_width_m = Positive(r, "hip_width_m", p.hip_width_m);
+  r.Read("hip_width_m", &p.hip_width_m, config::Greater(0.0));
   r.Expect(p.hip_width_m > 2.0 * p.leg_radius_m && p.hip_width_m <= 0.5, "hip_width_m",
            "a hip width (between leg centres) above twice leg_radius_m (" + Num(2.0 * p.leg_radius_m) + " m) and up to 0.5 m");
-  p.cadence_jitter = NonNegative(r, "cadence_jitter", p.cadence_jitter);
-  p.wait_distance_m = Positive(r, "wait_distance_m", p.wait_distance_m);
-  p.resume_distance_m = Positive(r, "resume_distance_m", p.resume_distance_m);
+  r.Read("cadence_jitter", &p.cadence_jitter, config::AtLeast(0.0));
+  r.Read("wait_distance_m", &p.wait_distance_m, config::Greater(0.0));
+  r.Read("resume_distance_m", &p.resume_distance_m, config::Greater(0.0));
   r.Expect(p.resume_distance_m < p.wait_distance_m, "resume_distance_m",
            "a distance below wait_distance_m (" + Num(p.wait_distance_m) + " m)");
-  p.yield_distance_m = NonNegative(r, "yield_distance_m", p.yield_distance_m);
-  p.yield_half_width_m = NonNegative(r, "yield_half_width_m", p.yield_half_width_m);
+  r.Read("yield_distance_m", &p.yield_distance_m, config::AtLeast(0.0));
+  r.Read("yield_half_width_m", &p.yield_half_width_m, config::AtLeast(0.0));
   r.Optional("leaves_at_end", p.leaves_at_end);
   MapReader t = r.Child("trigger");
-  p.trigger.time_s = NonNegative(t, "time_s", 0.0);
+  t.Read("time_s", &p.trigger.time_s, config::AtLeast(0.0));
   const YAML::Node near = t.Node("robot_near", false);
   if (near.IsDefined() && !near.IsNull()) {
     p.trigger.use_robot_point = true;

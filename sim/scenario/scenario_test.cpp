@@ -77,14 +77,14 @@ TEST(ScenarioLoader, SyntaxTypeUnknownAndDuplicate) {
 TEST(ScenarioLoader, NegativeDurationsSpeedsAndSizes) {
   EXPECT_HAS(Load("world: room.yaml\nduration_s: -5\n" + kRobot), "s.yaml:2:13: key 'duration_s': expected a duration in (0, 3600] seconds, got '-5'");
   EXPECT_HAS(Load(kHead + kRobot + "  route:\n    cruise_speed_mps: -0.3\n"),
-             "s.yaml:8:23: key 'robot.route.cruise_speed_mps': expected a positive number, got '-0.3'");
+             "s.yaml:8:23: key 'robot.route.cruise_speed_mps': expected a number > 0, got '-0.3'");
   EXPECT_HAS(Load(kHead + kRobot + "  route:\n    waypoints:\n      - {at: [3, 1], pause_s: -1}\n"),
              "s.yaml:9:31: key 'robot.route.waypoints[0].pause_s': expected a number >= 0, got '-1'");
   EXPECT_HAS(Load(kHead + kRobot + "  route:\n    waypoints:\n      - {at: [3, 1], speed_mps: 2}\n"),
              "key 'robot.route.waypoints[0].speed_mps': expected a speed up to the Dingo's 1.3 m/s");
   const std::string person = "people:\n  - name: p\n    role: walker\n    start: [5, 1]\n";
-  EXPECT_HAS(Load(kHead + kRobot + person + "    speed_mps: -1\n"), "s.yaml:11:16: key 'people[0].speed_mps': expected a positive number");
-  EXPECT_HAS(Load(kHead + kRobot + person + "    leg_radius_m: -0.05\n"), "key 'people[0].leg_radius_m': expected a positive number");
+  EXPECT_HAS(Load(kHead + kRobot + person + "    speed_mps: -1\n"), "s.yaml:11:16: key 'people[0].speed_mps': expected a number > 0");
+  EXPECT_HAS(Load(kHead + kRobot + person + "    leg_radius_m: -0.05\n"), "key 'people[0].leg_radius_m': expected a number > 0");
   EXPECT_HAS(Load(kHead + kRobot + person + "    hip_width_m: 0.1\n"),
              "key 'people[0].hip_width_m': expected a hip width (between leg centres) above twice leg_radius_m (0.12 m)");
   EXPECT_HAS(Load(kHead + kRobot + person + "    resume_distance_m: 3\n"),

@@ -1,27 +1,22 @@
 #include "sim/sensors/wheel_odometry.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace mwf::sim {
 
 OdometryConfig LoadOdometryConfig(config::MapReader& r, OdometryConfig c) {
-  r.Optional("rate_hz", c.rate_hz);
-  r.Expect(c.rate_hz > 0.0, "rate_hz", "a rate > 0");
-  r.Optional("trans_scale_mean", c.trans_scale_mean);
-  r.Expect(std::abs(c.trans_scale_mean) < 0.5, "trans_scale_mean", "a fraction in (-0.5, 0.5)");
-  r.Optional("rot_scale_mean", c.rot_scale_mean);
-  r.Expect(std::abs(c.rot_scale_mean) < 0.5, "rot_scale_mean", "a fraction in (-0.5, 0.5)");
-  r.Optional("drift_mean_rad_per_m", c.drift_mean_rad_per_m);
-  const auto nonneg = [&r](const char* key, double& v) {
-    r.Optional(key, v);
-    r.Expect(v >= 0.0, key, "a number >= 0");
-  };
-  nonneg("trans_scale_sigma", c.trans_scale_sigma);
-  nonneg("trans_noise_m_per_sqrt_m", c.trans_noise_m_per_sqrt_m);
-  nonneg("rot_scale_sigma", c.rot_scale_sigma);
-  nonneg("rot_noise_rad_per_sqrt_rad", c.rot_noise_rad_per_sqrt_rad);
-  nonneg("drift_sigma_rad_per_m", c.drift_sigma_rad_per_m);
-  nonneg("drift_noise_rad_per_sqrt_m", c.drift_noise_rad_per_sqrt_m);
+  r.Read("rate_hz", &c.rate_hz, config::Greater(0.0));
+  r.Read("trans_scale_mean", &c.trans_scale_mean, config::Greater(-0.5).Below(0.5));
+  r.Read("rot_scale_mean", &c.rot_scale_mean, config::Greater(-0.5).Below(0.5));
+  r.Read("drift_mean_rad_per_m", &c.drift_mean_rad_per_m);
+  for (auto [key, value] : {std::pair{"trans_scale_sigma", &c.trans_scale_sigma},
+                            {"trans_noise_m_per_sqrt_m", &c.trans_noise_m_per_sqrt_m},
+                            {"rot_scale_sigma", &c.rot_scale_sigma},
+                            {"rot_noise_rad_per_sqrt_rad", &c.rot_noise_rad_per_sqrt_rad},
+                            {"drift_sigma_rad_per_m", &c.drift_sigma_rad_per_m},
+                            {"drift_noise_rad_per_sqrt_m", &c.drift_noise_rad_per_sqrt_m}})
+    r.Read(key, value, config::AtLeast(0.0));
   r.Finish();
   return c;
 }

@@ -170,6 +170,21 @@ void MapReader::Finish() const {
   }
 }
 
+namespace {
+// The shortest text that reads back as v ("0.1", "1", "1e+06").
+template <class T>
+std::string Shortest(T v) {
+  char buf[64];
+  const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+// "1" -> "1.0", so that a whole-valued double reads as a number with a fraction in the file.
+std::string AsFloatingPoint(std::string text) {
+  if (text.find_first_not_of("-0123456789") == std::string::npos) text += ".0";
+  return text;
+}
+}  // namespace
+
 Range AtLeast(double lo) {
   Range r;
   r.lo_ = lo;
@@ -205,24 +220,16 @@ bool Range::Contains(double v) const {
 
 std::string Range::Describe() const {
   if (lo_ && hi_)
-    return std::string("in ") + (lo_open_ ? "(" : "[") + FormatNumber(*lo_) + ", " + FormatNumber(*hi_) +
+    return std::string("in ") + (lo_open_ ? "(" : "[") + Shortest(*lo_) + ", " + Shortest(*hi_) +
            (hi_open_ ? ")" : "]");
-  if (lo_) return (lo_open_ ? "> " : ">= ") + FormatNumber(*lo_);
-  if (hi_) return (hi_open_ ? "< " : "<= ") + FormatNumber(*hi_);
+  if (lo_) return (lo_open_ ? "> " : ">= ") + Shortest(*lo_);
+  if (hi_) return (hi_open_ ? "< " : "<= ") + Shortest(*hi_);
   return "(any value)";
 }
 
-std::string FormatNumber(double v) {
-  char buf[64];
-  const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string FormatNumber(double v) { return AsFloatingPoint(Shortest(v)); }
 
-std::string FormatNumber(float v) {
-  char buf[64];
-  const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string FormatNumber(float v) { return AsFloatingPoint(Shortest(v)); }
 
 YAML::Node NumberNode(double v) { return YAML::Node(FormatNumber(v)); }
 YAML::Node NumberNode(float v) { return YAML::Node(FormatNumber(v)); }

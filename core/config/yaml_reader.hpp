@@ -59,7 +59,8 @@ Range AtMost(double hi);
 Range Below(double hi);
 Range InRange(double lo, double hi);
 
-// Shortest text that reads back as the same double (17 significant digits at most): 0.1 -> "0.1".
+// Shortest text that reads back as the same double (17 significant digits at most): 0.1 -> "0.1";
+// a whole value keeps a fraction, 1 -> "1.0".
 // A float is written as the shortest text of the float (0.85f -> "0.85", which reads back as 0.85f).
 std::string FormatNumber(double v);
 std::string FormatNumber(float v);

@@ -119,6 +119,9 @@ TEST(YamlReader, RangeBounds) {
 
 TEST(YamlReader, NumbersAreWrittenShortestAndReadBackExactly) {
   EXPECT_EQ(FormatNumber(0.1), "0.1");
+  EXPECT_EQ(FormatNumber(1.0), "1.0");
+  EXPECT_EQ(FormatNumber(-0.0), "-0.0");
+  EXPECT_EQ(FormatNumber(1e6), "1e+06");
   EXPECT_EQ(FormatNumber(0.85f), "0.85");
   EXPECT_EQ(FormatNumber(-0.85f / 3.0f), "-0.28333333");
   for (const double v : {0.1, 1.0 / 3.0, 0.0174533, 1e-300, -2.5e17}) {

@@ -34,7 +34,7 @@ Document LoadString(const std::string& text, const std::string& name);
 // Formats "file:line:col: key 'path': message" for a node (line/col 1-based; omitted when unknown).
 std::string Where(const std::string& file, const YAML::Node& node, const std::string& key_path);
 
-// An allowed interval for a number read by MapReader::Read, each end inclusive, exclusive or open:
+// An allowed interval for a number read by MapReader::Read, each end inclusive, exclusive or absent:
 //   config::AtLeast(0.0)                  v >= 0
 //   config::Greater(0.0)                  v > 0
 //   config::InRange(0.0, 1.0)             0 <= v <= 1

@@ -3,6 +3,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -168,6 +169,70 @@ void MapReader::Finish() const {
     }
   }
 }
+
+namespace {
+// The shortest text that reads back as v ("0.1", "1", "1e+06").
+template <class T>
+std::string Shortest(T v) {
+  char buf[64];
+  const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+// "1" -> "1.0", so that a whole-valued double reads as a number with a fraction in the file.
+std::string AsFloatingPoint(std::string text) {
+  if (text.find_first_not_of("-0123456789") == std::string::npos) text += ".0";
+  return text;
+}
+}  // namespace
+
+Range AtLeast(double lo) {
+  Range r;
+  r.lo_ = lo;
+  return r;
+}
+Range Greater(double lo) {
+  Range r = AtLeast(lo);
+  r.lo_open_ = true;
+  return r;
+}
+Range AtMost(double hi) { return Range().AtMost(hi); }
+Range Below(double hi) { return Range().Below(hi); }
+Range InRange(double lo, double hi) { return AtLeast(lo).AtMost(hi); }
+
+Range Range::AtMost(double hi) const {
+  Range r = *this;
+  r.hi_ = hi;
+  r.hi_open_ = false;
+  return r;
+}
+Range Range::Below(double hi) const {
+  Range r = AtMost(hi);
+  r.hi_open_ = true;
+  return r;
+}
+
+bool Range::Contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (lo_ && (lo_open_ ? !(v > *lo_) : !(v >= *lo_))) return false;
+  if (hi_ && (hi_open_ ? !(v < *hi_) : !(v <= *hi_))) return false;
+  return true;
+}
+
+std::string Range::Describe() const {
+  if (lo_ && hi_)
+    return std::string("in ") + (lo_open_ ? "(" : "[") + Shortest(*lo_) + ", " + Shortest(*hi_) +
+           (hi_open_ ? ")" : "]");
+  if (lo_) return (lo_open_ ? "> " : ">= ") + Shortest(*lo_);
+  if (hi_) return (hi_open_ ? "< " : "<= ") + Shortest(*hi_);
+  return "(any value)";
+}
+
+std::string FormatNumber(double v) { return AsFloatingPoint(Shortest(v)); }
+
+std::string FormatNumber(float v) { return AsFloatingPoint(Shortest(v)); }
+
+YAML::Node NumberNode(double v) { return YAML::Node(FormatNumber(v)); }
+YAML::Node NumberNode(float v) { return YAML::Node(FormatNumber(v)); }
 
 template <>
 const char* ExpectedName<double>() { return "a number"; }

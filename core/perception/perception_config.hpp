@@ -23,6 +23,7 @@ struct PerceptionConfig {
   // Clusters wider than this (first–last point, m) are never legs and are not classified (speed: long
   // wall segments would dominate the feature cost). Not in leg_tracker; a pair of legs is < 0.6 m.
   double max_cluster_width_m = 1.0;
+  bool operator==(const PerceptionConfig&) const = default;
 };
 
 // Whether the detector classifies a cluster with this centre range and width (config's windows).
@@ -31,6 +32,8 @@ bool ShouldClassify(const PerceptionConfig& config, double centre_range_m, doubl
 // Reads the keys above from `reader` (a mapping), validates them (α > 0, β ≥ 1, γ in [0, 1],
 // 0 ≤ min range < max range, width > 0) and rejects unknown keys. Throws config::ConfigError naming file:line:key.
 PerceptionConfig LoadPerceptionConfig(config::MapReader& reader);
+// The mapping LoadPerceptionConfig reads, every key written: LoadPerceptionConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const PerceptionConfig& c);
 
 // Folder holding the shipped models (core/perception/models in the source tree).
 std::string ModelDirectory();

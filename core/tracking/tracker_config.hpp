@@ -53,11 +53,14 @@ struct TrackerConfig {
   double expected_min_pair_s = 0.5;     // in the expected-person region (tracker.hpp), a standing
                                         // pair must have been a pair this long to start a person
   LocalGridConfig grid;                 // free-space grid of non-leg clusters
+  bool operator==(const TrackerConfig&) const = default;
 };
 
 // Reads a tracker config mapping (keys as the field names, `motion: path_length | displacement`; `q`, `r`, `p0`, `reference_period_s`
 // and `grid: {resolution_m, decay_time_s, occupied_time_s, radius_m}`), keeping defaults for absent
 // keys and rejecting unknown keys and out-of-range values with file:line and the key.
 TrackerConfig LoadTrackerConfig(config::MapReader& reader);
+// The mapping LoadTrackerConfig reads, every key written: LoadTrackerConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const TrackerConfig& c);
 
 }  // namespace mwf::tracking

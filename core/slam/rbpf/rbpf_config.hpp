@@ -69,6 +69,7 @@ struct RbpfConfig {
   // the same bit for bit for any number.
   int threads = 1;
   std::uint64_t seed = 1;            // random streams derive from (seed, "rbpf")
+  bool operator==(const RbpfConfig&) const = default;
 };
 
 // The valid ranges of all fields (grid's and matcher's included), each passed to `check` with its key
@@ -83,5 +84,7 @@ void CheckRbpfConfig(const RbpfConfig& c);
 // type and values outside CheckRbpfConfig's limits throw config::ConfigError naming file:line:col
 // and key.
 RbpfConfig LoadRbpfConfig(config::MapReader& reader, const RbpfConfig& defaults = {});
+// The mapping LoadRbpfConfig reads, every key written: LoadRbpfConfig(ToYaml(c)) == c.
+YAML::Node ToYaml(const RbpfConfig& c);
 
 }  // namespace mwf::slam::rbpf

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 #include <vector>
+#include "core/config/testing/round_trip.hpp"
 
 namespace mwf::slam::rbpf {
 namespace {
@@ -132,6 +133,27 @@ TEST(RbpfConfig, LoaderAndConstructorShareTheLimits) {
     EXPECT_STREQ(e.what(), "rbpf config: matcher.null_likelihood: expected a finite number <= 0");
   }
   EXPECT_THROW(ScanMatcher{bad.matcher}, std::invalid_argument);
+}
+
+// ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
+TEST(RbpfConfig, WritesTheKeysItReads) {
+  RbpfConfig changed;
+  changed.particles = 12;
+  changed.proposal = Proposal::kGmapping;
+  changed.grid.resolution_m = 0.05;
+  changed.grid.miss_logodds = -0.4f;
+  changed.matcher.free_check = false;
+  changed.matcher.coarse_levels = 2;
+  changed.motion.stt = 0.05;
+  changed.temporal_update_s = 2.5;
+  changed.laser_pose_on_base = {0.2, 0.0, 1.0 / 3.0};
+  changed.threads = 2;
+  changed.seed = 18446744073709551615u;
+  for (const RbpfConfig& c : {RbpfConfig{}, changed}) {
+    const YAML::Node n = ToYaml(c);
+    const RbpfConfig back = config::testing::ReloadAsText(n, [](config::MapReader& r) { return LoadRbpfConfig(r); });
+    EXPECT_TRUE(back == c) << YAML::Dump(n);
+  }
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ struct MatcherConfig {
   // least coarse_point_spacing_m apart (ThinBeams), the finer ones every beam; 0 = GMapping's climb.
   int coarse_levels = 0;
   double coarse_point_spacing_m = 0.1;
+  bool operator==(const MatcherConfig&) const = default;
 };
 
 // The limits of a MatcherConfig's fields, each passed to `check` (grid::LimitCheck; the one

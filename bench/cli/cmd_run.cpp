@@ -82,7 +82,7 @@ void Run(RunArgs& a, CLI::App* c) {
   mwf::sim::PathRecorder paths;
   hooks.observers.push_back(&paths);
   if (run.options.write_bag) {
-    bag = std::make_unique<mwf::sim::BagRecorder>(partial + "/log.bag", run.sim.laser.mount);
+    bag = std::make_unique<mwf::sim::BagRecorder>(partial + "/log.bag", run.sim.laser.laser_in_base);
     hooks.observers.push_back(bag.get());
     bag_sink = std::make_unique<PipelineBagSink>(*bag);
     hooks.sinks.push_back(bag_sink.get());

@@ -104,10 +104,10 @@ void RunSim(const SimOptions& opt) {
     sim::Simulation sim(sc, config, seed);
     sim::ScriptedDriver driver(sc.robot.route, sc.robot.start, config.robot, config.driver);
     driver.Attach(&sim);
-    sim::BagRecorder bag((tmp / "log.bag").string(), config.laser.mount);
+    sim::BagRecorder bag((tmp / "log.bag").string(), config.laser.laser_in_base);
     const int decimate = config.laser.beam_count() > 1024 ? 2 : 1;
     sim::CarmenRecorder carmen((tmp / "log.carmen").string(), (tmp / "log_541.carmen").string(), decimate,
-                               config.laser.mount);
+                               config.laser.laser_in_base);
     sim::PathRecorder paths;
     sim::OutputHash hash;
     for (sim::SimObserver* o : std::initializer_list<sim::SimObserver*>{&driver, &bag, &carmen, &paths, &hash})

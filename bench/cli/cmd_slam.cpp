@@ -4,11 +4,12 @@
 // (core/runner): with --filter on the scans first go through the leg detector, the people tracker
 // and the people filter, as in `mwf run`. The laser's mounting pose is the one the recording states
 // (--laser-pose overrides it). Writes DIR/map.pgm + map.yaml, DIR/trajectory.txt (`t x y theta` per
-// scan, the format of shared/tools/ate.py), DIR/trajectory.tum and DIR/metrics.json.
+// scan, the format of shared/tools/ate.py), DIR/trajectory.tum, DIR/metrics.json and DIR/run.yaml (resolved parameters).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "bench/cli/command.hpp"
@@ -119,6 +120,28 @@ runner::ModuleConfigs Configs(const SlamArgs& a, const std::vector<config::Overr
   return m;
 }
 
+// DIR/run.yaml: the log, the back end, the mount used (and where it came from) and every module's
+// resolved parameters (usable as --config to rerun with exactly these values).
+void WriteRunYaml(const SlamArgs& a, const runner::SourceInfo& info, const runner::ModuleConfigs& m) {
+  YAML::Node y;
+  y["log"] = std::filesystem::absolute(a.log).string();
+  y["kind"] = info.kind;
+  y["slam"] = a.backend;
+  y["filter"] = a.filter == "on";
+  if (a.noise_seed) y["noise_seed"] = *a.noise_seed;
+  YAML::Node mount(YAML::NodeType::Sequence);
+  for (const double v : {m.pipeline.laser_in_base.x, m.pipeline.laser_in_base.y, m.pipeline.laser_in_base.theta})
+    mount.push_back(v);
+  mount.SetStyle(YAML::EmitterStyle::Flow);
+  y["laser_in_base"] = mount;
+  y["laser_in_base_source"] = info.laser_in_base_source;
+  y["parameters"] = runner::ToYaml(m);
+  const std::string path = a.out + "/run.yaml";
+  std::ofstream f(path);
+  f << "# mwf slam: resolved configuration (rerun: mwf slam LOG --config this file's parameters)\n" << y << "\n";
+  if (!f) throw std::runtime_error(path + ": cannot write");
+}
+
 void RunSlam(const SlamArgs& a) {
   if (a.resolution != 0.0 && !(a.resolution > 0.0)) throw std::invalid_argument("--resolution must be > 0");
   slam::CheckSlamBackendName(a.backend);
@@ -163,6 +186,7 @@ void RunSlam(const SlamArgs& a) {
   const double mean_proc_ms = timing.timing().MeanProcessedMs();
   WriteMetrics(a.out + "/metrics.json", a.log, a.backend, *s, rec.scans.size(), wall_s, mean_ms, mean_proc_ms,
                timing.timing().processed_updates, m.pipeline.track_people ? &pipe : nullptr);
+  WriteRunYaml(a, rec.info, m);
   std::printf("laser mount: %s\n", rec.info.laser_in_base_source.c_str());
   std::printf("%s: %zu scans (%s), %zu poses, wall %.2f s (%.2f ms/scan, %.2f ms per processed update) -> %s\n",
               s->Name().c_str(), rec.scans.size(), rec.info.kind.c_str(), traj.size(), wall_s, mean_ms, mean_proc_ms,

@@ -22,7 +22,7 @@ void BM_Scan1081Corridor(benchmark::State& state) {
   mwf::sim::LaserModel laser(mwf::sim::LaserConfig{}, mwf::Rng(1, "laser"));
   mwf::LaserScan scan;
   std::vector<mwf::sim::BeamLabel> labels;
-  const mwf::Pose2 pose = scenario.robot.start * laser.config().mount;
+  const mwf::Pose2 pose = scenario.robot.start * laser.config().laser_in_base;
   for (auto _ : state) {
     laser.Scan(world, pose, 0.0, &scan, &labels);
     benchmark::DoNotOptimize(scan.ranges.data());
@@ -60,9 +60,9 @@ void BM_WholeRunCorridor2People(benchmark::State& state) {
     mwf::sim::Simulation sim(scenario, config, scenario.seed);
     mwf::sim::ScriptedDriver driver(scenario.robot.route, scenario.robot.start, config.robot, config.driver);
     driver.Attach(&sim);
-    mwf::sim::BagRecorder bag((dir / "log.bag").string(), config.laser.mount);
+    mwf::sim::BagRecorder bag((dir / "log.bag").string(), config.laser.laser_in_base);
     mwf::sim::CarmenRecorder carmen((dir / "log.carmen").string(), (dir / "log_541.carmen").string(), 2,
-                                    config.laser.mount);
+                                    config.laser.laser_in_base);
     sim.AddObserver(&driver);
     sim.AddObserver(&bag);
     sim.AddObserver(&carmen);

@@ -4,12 +4,7 @@
 #include <sstream>
 #include <utility>
 
-#include "core/filter/people_filter.hpp"
-#include "core/follow/follower_config.hpp"
-#include "core/perception/perception_config.hpp"
-#include "core/slam/graph/graph_slam_config.hpp"
-#include "core/slam/rbpf/rbpf_config.hpp"
-#include "core/tracking/tracker_config.hpp"
+#include "core/runner/pipeline_config.hpp"
 
 namespace mwf::run {
 namespace {
@@ -18,25 +13,14 @@ namespace {
 const std::map<std::pair<std::string, std::string>, std::string>& KeyComments() {
   static const std::map<std::pair<std::string, std::string>, std::string> comments = {
       {{"perception", "model_path"}, "\"\" = the shipped model chosen by the scanner's resolution (DefaultModelPath)"},
-      {{"rbpf", "laser_pose_on_base"}, "mwf run: the simulated laser's mount unless given"},
       {{"rbpf", "seed"}, "mwf run: the run's seed (--seed, else the scenario's) unless given"},
-      {{"graph", "laser_in_base"}, "mwf run: the simulated laser's mount unless given"},
   };
   return comments;
 }
 
 }  // namespace
 
-YAML::Node ModuleDefaults() {
-  YAML::Node n;
-  n["perception"] = perception::ToYaml(perception::PerceptionConfig{});
-  n["tracker"] = tracking::ToYaml(tracking::TrackerConfig{});
-  n["filter"] = filter::ToYaml(filter::FilterConfig{});
-  n["follow"] = follow::ToYaml(follow::FollowerConfig{});
-  n["rbpf"] = slam::rbpf::ToYaml(slam::rbpf::RbpfConfig{});
-  n["graph"] = slam::graph::ToYaml(slam::graph::GraphSlamConfig{});
-  return n;
-}
+YAML::Node ModuleDefaults() { return runner::ToYaml(runner::ModuleConfigs{}); }
 
 std::string ModuleDefaultsText() {
   std::ostringstream out;

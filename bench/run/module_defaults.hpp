@@ -18,7 +18,7 @@ YAML::Node ModuleDefaults();
 
 // ModuleDefaults() as the text of worlds/params/defaults.yaml: a header saying it is generated and
 // how to regenerate it, one block per section, and comments on the keys whose default `mwf run`
-// replaces (perception.model_path, rbpf.laser_pose_on_base, rbpf.seed, graph.laser_in_base).
+// replaces (perception.model_path, rbpf.seed).
 std::string ModuleDefaultsText();
 
 }  // namespace mwf::run

@@ -129,7 +129,32 @@ YAML::Node RunToYaml(const ResolvedRun& r) {
   if (!r.options.gt_map_yaml.empty()) y["gt_map"] = r.options.gt_map_yaml;
   y["duration_s"] = r.scenario.duration_s;
   y["simulator"] = sim::SimConfigToYaml(r.sim);
-  y["parameters"] = r.scenario.parameters ? YAML::Clone(r.scenario.parameters) : YAML::Node(YAML::NodeType::Map);
+  // Every module's resolved values (each config's ToYaml), not the patched input: usable as a
+  // scenario's `parameters:` or `--config` file to rerun with exactly these values.
+  runner::ModuleConfigs m;
+  m.pipeline = r.pipeline;
+  m.follow = r.follow;
+  m.slam = r.slam;
+  YAML::Node params = runner::ToYaml(m);
+  YAML::Node faults;
+  for (const auto& [key, list] : {std::pair{"scan_dropouts", &r.faults.scan_dropouts}, std::pair{"odom_dropouts", &r.faults.odom_dropouts}}) {
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (const Dropout& d : *list) {
+      YAML::Node one(YAML::NodeType::Sequence);
+      one.push_back(d.start_s);
+      one.push_back(d.end_s);
+      one.SetStyle(YAML::EmitterStyle::Flow);
+      seq.push_back(one);
+    }
+    faults[key] = seq;
+  }
+  params["faults"] = faults;
+  y["parameters"] = params;
+  YAML::Node mount(YAML::NodeType::Sequence);
+  for (const double v : {r.pipeline.laser_in_base.x, r.pipeline.laser_in_base.y, r.pipeline.laser_in_base.theta})
+    mount.push_back(v);
+  mount.SetStyle(YAML::EmitterStyle::Flow);
+  y["laser_in_base"] = mount;
   if (!r.options.config.empty()) y["config"] = std::filesystem::absolute(r.options.config).string();
   if (!r.options.slam_config.empty()) y["slam_config"] = std::filesystem::absolute(r.options.slam_config).string();
   if (!r.options.set.empty()) {

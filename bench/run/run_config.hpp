@@ -71,8 +71,9 @@ struct ResolvedRun {
 // (when given) loads.
 ResolvedRun ResolveRun(const RunOptions& options);
 
-// The resolved run as YAML (run.yaml): options, seed, scenario file, simulator configuration and
-// the parameter overrides (those of `--set` included, and listed as `set:`) — enough to rerun it exactly.
+// The resolved run as YAML (run.yaml): options, seed, scenario file, the simulator's configuration,
+// every module's resolved parameters (`parameters:`, the sections of a scenario's, each config's
+// ToYaml) and the laser mount, and the `--set` arguments given (`set:`) — enough to rerun it exactly.
 YAML::Node RunToYaml(const ResolvedRun& run);
 
 }  // namespace mwf::run

@@ -26,6 +26,24 @@ RunOptions Options(std::vector<std::string> set, const std::string& slam = "rbpf
 
 using config::testing::ErrorOf;
 
+// run.yaml records every module's resolved values: given back as --config they resolve to the same
+// configuration (nothing of the input is needed to rerun), and a changed value shows there.
+TEST(RunConfig, RunYamlParametersAreTheResolvedValuesAndRerunAsAConfig) {
+  const ResolvedRun r = ResolveRun(Options({"filter.zeta_m=0.41", "tracker.gate_m=0.3", "rbpf.particles=7"}));
+  const YAML::Node y = RunToYaml(r);
+  EXPECT_EQ(y["parameters"]["filter"]["zeta_m"].as<double>(), 0.41);
+  EXPECT_EQ(y["parameters"]["tracker"]["gate_m"].as<double>(), 0.3);
+  EXPECT_EQ(y["parameters"]["rbpf"]["particles"].as<int>(), 7);
+  EXPECT_TRUE(y["parameters"]["graph"]["submaps"].IsMap()) << "the back end not chosen is recorded too";
+  EXPECT_EQ(y["parameters"]["perception"]["model_path"].as<std::string>(), r.pipeline.perception.model_path);
+  const std::string file = ::testing::TempDir() + "/mwf_run_yaml_parameters.yaml";
+  std::ofstream(file) << y["parameters"];
+  RunOptions again = Options({});
+  again.config = file;
+  const YAML::Node y2 = RunToYaml(ResolveRun(again));
+  EXPECT_EQ(YAML::Dump(y2["parameters"]), YAML::Dump(y["parameters"]));
+}
+
 TEST(RunConfig, SetOverridesModuleParameters) {
   const ResolvedRun base = ResolveRun(Options({}));
   const ResolvedRun r = ResolveRun(Options({"filter.zeta_m=0.5", "perception.cluster_distance_m=0.1",

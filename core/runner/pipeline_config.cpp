@@ -23,4 +23,15 @@ ModuleConfigs LoadPipelineConfig(config::MapReader& params, const SourceInfo& se
   return c;
 }
 
+YAML::Node ToYaml(const ModuleConfigs& c) {
+  YAML::Node n;
+  n["perception"] = perception::ToYaml(c.pipeline.perception);
+  n["tracker"] = tracking::ToYaml(c.pipeline.tracker);
+  n["filter"] = filter::ToYaml(c.pipeline.filter);
+  n["follow"] = follow::ToYaml(c.follow);
+  n["rbpf"] = slam::rbpf::ToYaml(c.slam.rbpf);
+  n["graph"] = slam::graph::ToYaml(c.slam.graph);
+  return n;
+}
+
 }  // namespace mwf::runner

@@ -5,6 +5,8 @@
 // about its scanner (the leg model for its resolution, its mounting pose).
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <array>
 #include <optional>
 
@@ -33,5 +35,11 @@ inline constexpr std::array<const char*, 6> kModuleSections = {"perception", "tr
 // else sensor.laser_in_base. Throws config::ConfigError naming file:line:key (or the --set argument).
 ModuleConfigs LoadPipelineConfig(config::MapReader& params, const SourceInfo& sensor, ModuleConfigs defaults = {},
                                  const std::optional<Pose2>& laser_in_base = std::nullopt);
+
+// The module sections as LoadPipelineConfig reads them, every value resolved (each module's ToYaml):
+// run.yaml records them, and loading them back gives the same configs. The run's mount and leg
+// model are written too (perception.model_path; the mount is not a section key: see run.yaml's
+// laser_in_base).
+YAML::Node ToYaml(const ModuleConfigs& configs);
 
 }  // namespace mwf::runner

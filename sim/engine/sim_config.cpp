@@ -104,9 +104,9 @@ YAML::Node SimConfigToYaml(const SimConfig& c) {
   l["grazing_dropout_max"] = c.laser.grazing_dropout_max;
   l["mixed_pixel_probability"] = c.laser.mixed_pixel_probability;
   l["mixed_pixel_min_jump_m"] = c.laser.mixed_pixel_min_jump_m;
-  l["mount"]["x"] = c.laser.mount.x;
-  l["mount"]["y"] = c.laser.mount.y;
-  l["mount"]["theta"] = c.laser.mount.theta;
+  l["laser_in_base"]["x"] = c.laser.laser_in_base.x;
+  l["laser_in_base"]["y"] = c.laser.laser_in_base.y;
+  l["laser_in_base"]["theta"] = c.laser.laser_in_base.theta;
   YAML::Node o = n["odometry"];
   o["rate_hz"] = c.odometry.rate_hz;
   o["trans_scale_mean"] = c.odometry.trans_scale_mean;

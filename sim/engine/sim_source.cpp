@@ -15,8 +15,8 @@ runner::SourceInfo SimSourceInfo(const scenario::Scenario& scenario, const SimCo
   runner::SourceInfo info;
   info.kind = "simulation";
   info.name = scenario.file;
-  info.laser_in_base = config.laser.mount;
-  info.laser_in_base_source = "the simulated robot (laser.mount)";
+  info.laser_in_base = config.laser.laser_in_base;
+  info.laser_in_base_source = "the simulated robot (laser.laser_in_base)";
   info.angle_increment_rad = config.laser.angle_increment_rad();
   return info;
 }

@@ -34,7 +34,7 @@ GroundTruth Simulation::Truth() const {
   t.stamp_s = time_s();
   t.robot_pose = robot_->pose();
   t.robot_velocity = robot_->velocity();
-  t.laser_pose = t.robot_pose * config_.laser.mount;
+  t.laser_pose = t.robot_pose * config_.laser.laser_in_base;
   t.people = crowd_.States();
   t.contacts = world_->contacts();
   return t;

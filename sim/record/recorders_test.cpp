@@ -41,8 +41,8 @@ TEST(Recorders, BagAndCarmenLogsReadBack) {
   const SimConfig config;
   Simulation sim(Room(), {Walker()}, {0, 0, 0}, config, 1);
   {
-    BagRecorder bag(bag_path, config.laser.mount);
-    CarmenRecorder carmen(carmen_path, carmen541_path, 2, config.laser.mount);
+    BagRecorder bag(bag_path, config.laser.laser_in_base);
+    CarmenRecorder carmen(carmen_path, carmen541_path, 2, config.laser.laser_in_base);
     PathRecorder paths;
     sim.AddObserver(&bag);
     sim.AddObserver(&carmen);
@@ -77,7 +77,7 @@ TEST(Recorders, BagAndCarmenLogsReadBack) {
   const auto truth_odom = ros_msgs::ReadOdometry(reader, ros_msgs::kTruthOdomTopic);
   ASSERT_EQ(in_laser.size(), 40u);
   EXPECT_EQ(in_laser[0].msg.header.frame_id, scans[0].frame_id);
-  const Pose2 laser_in_world = truth_odom[5].pose * config.laser.mount;
+  const Pose2 laser_in_world = truth_odom[5].pose * config.laser.laser_in_base;
   const Pose2 back = laser_in_world * ros_msgs::Pose2FromPose(in_laser[5].msg.people[0].pose);
   EXPECT_NEAR(back.x, world[5].msg.people[0].pose.position.x, 1e-6);
   EXPECT_NEAR(back.y, world[5].msg.people[0].pose.position.y, 1e-6);
@@ -95,9 +95,9 @@ TEST(Recorders, BagAndCarmenLogsReadBack) {
   EXPECT_NEAR(last.laser_pose.x - last.odom_pose.x, 0.20 * std::cos(last.odom_pose.theta), 1e-6);
   for (const carmen::CarmenLog* log : {&full, &half}) {
     ASSERT_TRUE(log->laser_in_base.has_value());
-    EXPECT_EQ(log->laser_in_base->x, config.laser.mount.x);
-    EXPECT_EQ(log->laser_in_base->y, config.laser.mount.y);
-    EXPECT_EQ(log->laser_in_base->theta, config.laser.mount.theta);
+    EXPECT_EQ(log->laser_in_base->x, config.laser.laser_in_base.x);
+    EXPECT_EQ(log->laser_in_base->y, config.laser.laser_in_base.y);
+    EXPECT_EQ(log->laser_in_base->theta, config.laser.laser_in_base.theta);
     EXPECT_EQ(log->laser_in_base_source,
               "PARAM robot_frontlaser_offset 0.2, robot_frontlaser_side_offset 0, robot_frontlaser_angular_offset 0; "
               "the FLASER laser pose vs odometry pose agrees (40 scans)");

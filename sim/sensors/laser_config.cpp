@@ -43,11 +43,11 @@ LaserConfig LoadLaserConfig(config::MapReader& r, LaserConfig c) {
   r.Read("grazing_dropout_max", &c.grazing_dropout_max, config::InRange(0.0, 1.0));
   r.Read("mixed_pixel_probability", &c.mixed_pixel_probability, config::InRange(0.0, 1.0));
   r.Read("mixed_pixel_min_jump_m", &c.mixed_pixel_min_jump_m, config::Greater(0.0));
-  if (r.Has("mount")) {
-    auto m = r.Child("mount");
-    m.Read("x", &c.mount.x);
-    m.Read("y", &c.mount.y);
-    m.Read("theta", &c.mount.theta);
+  if (r.Has("laser_in_base")) {
+    auto m = r.Child("laser_in_base");
+    m.Read("x", &c.laser_in_base.x);
+    m.Read("y", &c.laser_in_base.y);
+    m.Read("theta", &c.laser_in_base.theta);
     m.Finish();
   }
   r.Finish();

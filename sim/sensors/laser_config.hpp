@@ -44,7 +44,7 @@ struct LaserConfig {
   double grazing_dropout_max = 0.0;         // probability of no return at 90° incidence (linear from start)
   double mixed_pixel_probability = 0.0;     // chance that a beam at a depth jump reports a point between
   double mixed_pixel_min_jump_m = 0.15;     // range step between neighbouring beams that counts as a jump
-  Pose2 mount{0.20, 0.0, 0.0};        // laser frame in the robot base frame
+  Pose2 laser_in_base{0.20, 0.0, 0.0};  // laser frame in the robot base frame
 
   // Number of beams: fov / resolution + 1 (1081 for the defaults).
   int beam_count() const;
@@ -55,7 +55,7 @@ struct LaserConfig {
 // Reads overrides (keys: frame_id, fov_deg, resolution_deg, rate_hz, range_min_m, range_max_m,
 // noise: gaussian3sigma|uniform|none, noise_near_bound_m, noise_far_bound_m, noise_near_limit_m,
 // quantum_m, grazing_dropout_start_deg, grazing_dropout_max, mixed_pixel_probability,
-// mixed_pixel_min_jump_m, mount: {x, y, theta}) and validates them; rejects unknown keys.
+// mixed_pixel_min_jump_m, laser_in_base: {x, y, theta}) and validates them; rejects unknown keys.
 LaserConfig LoadLaserConfig(config::MapReader& reader, LaserConfig base = {});
 std::string RangeNoiseName(RangeNoise noise);
 

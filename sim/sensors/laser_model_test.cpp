@@ -165,12 +165,12 @@ TEST(LaserModel, DecimateTo541Beams) {
 }
 
 TEST(LaserConfigLoad, ReadsAndValidates) {
-  auto doc = config::LoadString("fov_deg: 180\nresolution_deg: 0.5\nnoise: uniform\nmount: {x: 0.1, theta: 0.5}\n", "t.yaml");
+  auto doc = config::LoadString("fov_deg: 180\nresolution_deg: 0.5\nnoise: uniform\nlaser_in_base: {x: 0.1, theta: 0.5}\n", "t.yaml");
   config::MapReader r(doc.root, doc.file);
   const LaserConfig c = LoadLaserConfig(r);
   EXPECT_EQ(c.beam_count(), 361);
   EXPECT_EQ(c.noise, RangeNoise::kUniform);
-  EXPECT_DOUBLE_EQ(c.mount.theta, 0.5);
+  EXPECT_DOUBLE_EQ(c.laser_in_base.theta, 0.5);
   auto bad = config::LoadString("fov_deg: 270\nresolution_deg: 0.7\n", "b.yaml");
   config::MapReader rb(bad.root, bad.file);
   EXPECT_THROW(LoadLaserConfig(rb), config::ConfigError);

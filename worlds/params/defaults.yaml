@@ -124,7 +124,6 @@ rbpf:
   resample_threshold: 0.5
   max_range_m: 80.0
   max_urange_m: 80.0
-  laser_pose_on_base: [0.0, 0.0, 0.0]  # mwf run: the simulated laser's mount unless given
   odom_jump_m: 3.0
   odom_jump_rad: 2.0
   jump_sigma_xy_m: 0.5
@@ -135,7 +134,6 @@ rbpf:
   seed: 1  # mwf run: the run's seed (--seed, else the scenario's) unless given
 
 graph:
-  laser_in_base: [0.0, 0.0, 0.0]  # mwf run: the simulated laser's mount unless given
   preprocess:
     min_range_m: 0.1
     max_range_m: 30.0

@@ -38,7 +38,7 @@ std::unique_ptr<Slam> MakeSlam(const SlamConfig& config, const Pose2& laser_in_b
   CheckSlamBackendName(config.backend);
   if (config.backend == "rbpf") {
     rbpf::RbpfConfig c = config.rbpf;
-    c.laser_pose_on_base = laser_in_base;
+    c.laser_in_base = laser_in_base;
     return std::make_unique<rbpf::RbpfSlam>(c);
   }
   if (config.backend == "graph") {

@@ -96,11 +96,6 @@ void ReadOptimization(MapReader r, OptimizationConfig& c) {
 
 GraphSlamConfig LoadGraphSlamConfig(config::MapReader& r) {
   GraphSlamConfig c;
-  std::vector<double> v;
-  if (r.Read("laser_in_base", &v)) {
-    r.Expect(v.size() == 3, "laser_in_base", "[x, y, theta] (three numbers)");
-    c.laser_in_base = {v[0], v[1], v[2]};
-  }
   ReadPreprocess(r.Child("preprocess"), c.preprocess);
   ReadMotionFilter(r.Child("motion_filter"), c.motion_filter);
   ReadSubmaps(r.Child("submaps"), c.submaps);
@@ -120,10 +115,6 @@ GraphSlamConfig LoadGraphSlamConfig(config::MapReader& r) {
 YAML::Node ToYaml(const GraphSlamConfig& c) {
   using config::NumberNode;
   YAML::Node n;
-  YAML::Node mount(YAML::NodeType::Sequence);
-  for (const double v : {c.laser_in_base.x, c.laser_in_base.y, c.laser_in_base.theta}) mount.push_back(NumberNode(v));
-  mount.SetStyle(YAML::EmitterStyle::Flow);
-  n["laser_in_base"] = mount;
   {
     const PreprocessConfig& x = c.preprocess;
     YAML::Node s = n["preprocess"];

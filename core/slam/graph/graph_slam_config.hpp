@@ -101,7 +101,7 @@ struct OptimizationConfig {
 };
 
 struct GraphSlamConfig {
-  Pose2 laser_in_base;  // pose of the laser frame on the base
+  Pose2 laser_in_base;  // pose of the laser frame on the base (set by slam::MakeSlam)
   PreprocessConfig preprocess;
   MotionFilterConfig motion_filter;
   SubmapConfig submaps;
@@ -124,7 +124,7 @@ struct GraphSlamConfig {
 
 // Reads a GraphSlamConfig from a mapping (keys as the struct fields, nested mappings `preprocess`,
 // `motion_filter`, `submaps`, `real_time_matcher`, `ceres_matcher`, `loop_closure`, `optimization`;
-// `laser_in_base: [x, y, theta]`), starting from the defaults; throws ConfigError on bad values.
+// not laser_in_base, which is the run's: slam::MakeSlam sets it), starting from the defaults; throws ConfigError on bad values.
 GraphSlamConfig LoadGraphSlamConfig(config::MapReader& reader);
 // The mapping LoadGraphSlamConfig reads, every key written: LoadGraphSlamConfig(ToYaml(c)) == c.
 YAML::Node ToYaml(const GraphSlamConfig& c);

@@ -32,9 +32,8 @@ TEST(GraphSlamConfig, DefaultsAndOverrides) {
   EXPECT_EQ(d.submaps.hit_probability, 0.55);
   EXPECT_EQ(d.submaps.miss_probability, 0.49);
   const GraphSlamConfig c = Load(
-      "laser_in_base: [0.1, 0.0, 0.0]\nsubmaps:\n  num_range_data: 30\nloop_closure:\n  min_score: 0.6\n"
+      "submaps:\n  num_range_data: 30\nloop_closure:\n  min_score: 0.6\n"
       "map_resolution_m: 0.05\n");
-  EXPECT_EQ(c.laser_in_base.x, 0.1);
   EXPECT_EQ(c.submaps.num_range_data, 30);
   EXPECT_EQ(c.loop_closure.min_score, 0.6);
   EXPECT_EQ(c.map_resolution_m, 0.05);
@@ -119,7 +118,6 @@ TEST(GraphSlamConfig, OdometryJumpAndGridBoundKeys) {
 // ToYaml writes every key the loader reads (and no other: the loader rejects unknown keys).
 TEST(GraphSlamConfig, WritesTheKeysItReads) {
   GraphSlamConfig changed;
-  changed.laser_in_base = {0.25, -0.01, 1.0 / 3.0};
   changed.preprocess.adaptive_min_num_points = 150;
   changed.motion_filter.max_angle_rad = 0.02;
   changed.submaps.resolution_m = 0.05;

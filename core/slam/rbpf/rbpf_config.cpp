@@ -47,8 +47,8 @@ void CheckRbpfConfig(const RbpfConfig& c, const grid::LimitCheck& check) {
         "a number in [0, 1]");
   positive(c.max_range_m, "max_range_m");
   positive(c.max_urange_m, "max_urange_m");
-  check(Finite(c.laser_pose_on_base.x) && Finite(c.laser_pose_on_base.y) && Finite(c.laser_pose_on_base.theta),
-        "laser_pose_on_base", "a list [x, y, theta] of 3 finite numbers");
+  check(Finite(c.laser_in_base.x) && Finite(c.laser_in_base.y) && Finite(c.laser_in_base.theta),
+        "laser_in_base", "a list [x, y, theta] of 3 finite numbers");
   positive(c.odom_jump_m, "odom_jump_m");
   positive(c.odom_jump_rad, "odom_jump_rad");
   non_negative(c.jump_sigma_xy_m, "jump_sigma_xy_m");
@@ -116,11 +116,6 @@ RbpfConfig LoadRbpfConfig(config::MapReader& r, const RbpfConfig& defaults) {
   r.Optional("resample_threshold", c.resample_threshold);
   r.Optional("max_range_m", c.max_range_m);
   r.Optional("max_urange_m", c.max_urange_m);
-  std::vector<double> mount;
-  if (r.Read("laser_pose_on_base", &mount)) {
-    r.Expect(mount.size() == 3, "laser_pose_on_base", "a list [x, y, theta] of 3 numbers");
-    c.laser_pose_on_base = Pose2{mount[0], mount[1], mount[2]};
-  }
   r.Optional("odom_jump_m", c.odom_jump_m);
   r.Optional("odom_jump_rad", c.odom_jump_rad);
   r.Optional("jump_sigma_xy_m", c.jump_sigma_xy_m);
@@ -184,11 +179,6 @@ YAML::Node ToYaml(const RbpfConfig& c) {
   n["resample_threshold"] = NumberNode(c.resample_threshold);
   n["max_range_m"] = NumberNode(c.max_range_m);
   n["max_urange_m"] = NumberNode(c.max_urange_m);
-  YAML::Node mount(YAML::NodeType::Sequence);
-  for (const double v : {c.laser_pose_on_base.x, c.laser_pose_on_base.y, c.laser_pose_on_base.theta})
-    mount.push_back(NumberNode(v));
-  mount.SetStyle(YAML::EmitterStyle::Flow);
-  n["laser_pose_on_base"] = mount;
   n["odom_jump_m"] = NumberNode(c.odom_jump_m);
   n["odom_jump_rad"] = NumberNode(c.odom_jump_rad);
   n["jump_sigma_xy_m"] = NumberNode(c.jump_sigma_xy_m);

@@ -54,7 +54,7 @@ struct RbpfConfig {
   double resample_threshold = 0.5;   // resample when N_eff / N < this
   double max_range_m = 80.0;         // beams beyond this (or the scan's range_max) are ignored
   double max_urange_m = 80.0;        // usable range: longer beams only clear space up to it
-  Pose2 laser_pose_on_base;          // pose of the laser frame in the base frame
+  Pose2 laser_in_base;          // pose of the laser frame in the base frame (set by slam::MakeSlam)
   // Bad odometry: a step longer than odom_jump_m or turning more than odom_jump_rad between two
   // scans is a jump; it and missing (non-finite) odometry are replaced by zero motion with extra
   // Gaussian noise of the given std-devs, and the scan is processed (matched) at once.
@@ -79,8 +79,8 @@ void CheckRbpfConfig(const RbpfConfig& c, const grid::LimitCheck& check);
 // Throws std::invalid_argument naming the first field out of range.
 void CheckRbpfConfig(const RbpfConfig& c);
 
-// Reads an RbpfConfig from a mapping (keys as the field names, nested `grid`, `matcher`, `motion`,
-// `laser_pose_on_base: [x, y, theta]`), starting from `defaults`; unknown keys, values of the wrong
+// Reads an RbpfConfig from a mapping (keys as the field names, nested `grid`, `matcher`, `motion`;
+// not laser_in_base, which is the run's: slam::MakeSlam sets it), starting from `defaults`; unknown keys, values of the wrong
 // type and values outside CheckRbpfConfig's limits throw config::ConfigError naming file:line:col
 // and key.
 RbpfConfig LoadRbpfConfig(config::MapReader& reader, const RbpfConfig& defaults = {});

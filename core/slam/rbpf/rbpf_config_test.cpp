@@ -48,7 +48,7 @@ TEST(RbpfConfig, DefaultsAreGMappings) {
 TEST(RbpfConfig, ReadsNestedKeys) {
   const RbpfConfig c = Load(
       "particles: 12\ngrid: {resolution_m: 0.05, max_memory_mb: 64}\nmatcher: {sigma: 0.1, iterations: 3, coarse_levels: 2, coarse_point_spacing_m: 0.2}\n"
-      "motion: {srr: 0.05}\nlaser_pose_on_base: [0.2, 0.0, 0.1]\nlinear_update_m: 0.5\nseed: 9\n"
+      "motion: {srr: 0.05}\nlinear_update_m: 0.5\nseed: 9\n"
       "match_point_spacing_m: 0.04\nthreads: 4\nproposal: gmapping\nproposal_step_m: 0.01\n"
       "temporal_update_s: 0.5\nmotion_prior_weight: 5\n");
   EXPECT_DOUBLE_EQ(c.temporal_update_s, 0.5);
@@ -66,8 +66,6 @@ TEST(RbpfConfig, ReadsNestedKeys) {
   EXPECT_DOUBLE_EQ(c.matcher.coarse_point_spacing_m, 0.2);
   EXPECT_DOUBLE_EQ(c.motion.srr, 0.05);
   EXPECT_DOUBLE_EQ(c.motion.stt, 0.2);
-  EXPECT_DOUBLE_EQ(c.laser_pose_on_base.x, 0.2);
-  EXPECT_DOUBLE_EQ(c.laser_pose_on_base.theta, 0.1);
   EXPECT_DOUBLE_EQ(c.linear_update_m, 0.5);
   EXPECT_EQ(c.seed, 9u);
 }
@@ -87,7 +85,8 @@ TEST(RbpfConfig, ErrorsNameFileLineAndKey) {
   EXPECT_NE(sigma.find("rbpf.yaml:3:10: key 'matcher.sigma'"), std::string::npos) << sigma;
   const std::string unknown = ErrorOf("partcles: 30\n");
   EXPECT_NE(unknown.find("unknown key"), std::string::npos) << unknown;
-  EXPECT_THROW(Load("laser_pose_on_base: [1, 2]\n"), config::ConfigError);
+  // The mount is the run's (the source's, or --laser-pose), not a back-end key.
+  EXPECT_THROW(Load("laser_in_base: [0.2, 0, 0]\n"), config::ConfigError);
   EXPECT_THROW(Load("particles: 0\n"), config::ConfigError);
   EXPECT_THROW(Load("grid: {resolution_m: abc}\n"), config::ConfigError);
   EXPECT_THROW(Load("match_point_spacing_m: -0.01\n"), config::ConfigError);
@@ -146,7 +145,6 @@ TEST(RbpfConfig, WritesTheKeysItReads) {
   changed.matcher.coarse_levels = 2;
   changed.motion.stt = 0.05;
   changed.temporal_update_s = 2.5;
-  changed.laser_pose_on_base = {0.2, 0.0, 1.0 / 3.0};
   changed.threads = 2;
   changed.seed = 18446744073709551615u;
   for (const RbpfConfig& c : {RbpfConfig{}, changed}) {

@@ -68,7 +68,7 @@ RbpfSlam::Beams RbpfSlam::PrepareBeams(const LaserScan& scan) {
 }
 
 void RbpfSlam::Insert(Particle& p, const Beams& beams) const {
-  const Pose2 laser = p.pose * config_.laser_pose_on_base;
+  const Pose2 laser = p.pose * config_.laser_in_base;
   const Eigen::Vector2d origin = laser.Translation();
   const Pose2::PointMap to_map = laser.Mapping();
   for (std::size_t i = 0; i < beams.ends.size(); ++i) p.map.InsertBeam(origin, to_map(beams.ends[i]), beams.hit[i]);
@@ -163,7 +163,7 @@ void RbpfSlam::ForEachParticle(std::size_t n, const std::function<void(std::size
 
 void RbpfSlam::ProcessScan(const Beams& beams, double extra_xy, double extra_theta, bool after_jump) {
   ++counters_.processed;
-  const Pose2& mount = config_.laser_pose_on_base;
+  const Pose2& mount = config_.laser_in_base;
   const Pose2 mount_inv = mount.Inverse();
   // Improved proposal: each particle's pose is matched in its own map (see Proposal). All random
   // draws happen first, in particle order, so the random stream and hence the result do not depend

@@ -135,6 +135,7 @@ void WriteRunYaml(const SlamArgs& a, const runner::SourceInfo& info, const runne
   mount.SetStyle(YAML::EmitterStyle::Flow);
   y["laser_in_base"] = mount;
   y["laser_in_base_source"] = info.laser_in_base_source;
+  if (!info.notes.empty()) y["read"] = info.notes;
   y["parameters"] = runner::ToYaml(m);
   const std::string path = a.out + "/run.yaml";
   std::ofstream f(path);
@@ -188,6 +189,7 @@ void RunSlam(const SlamArgs& a) {
                timing.timing().processed_updates, m.pipeline.track_people ? &pipe : nullptr);
   WriteRunYaml(a, rec.info, m);
   std::printf("laser mount: %s\n", rec.info.laser_in_base_source.c_str());
+  if (!rec.info.notes.empty()) std::printf("read: %s\n", rec.info.notes.c_str());
   std::printf("%s: %zu scans (%s), %zu poses, wall %.2f s (%.2f ms/scan, %.2f ms per processed update) -> %s\n",
               s->Name().c_str(), rec.scans.size(), rec.info.kind.c_str(), traj.size(), wall_s, mean_ms, mean_proc_ms,
               a.out.c_str());

@@ -20,6 +20,7 @@ struct SourceInfo {
   Pose2 laser_in_base;
   std::string laser_in_base_source;  // where laser_in_base came from, for the user
   double angle_increment_rad = 0.0;  // of the scans (chooses the leg model); 0 = not known
+  std::string notes;                 // how the source read what it states (e.g. a PARAM's units), for the user
 };
 
 // Receives a source's events in time order.

@@ -16,6 +16,7 @@ runner::Recording LoadCarmenRecording(const std::string& path, const std::option
   }
   if (rec.scans.empty()) throw std::runtime_error(path + ": no laser scans");
   rec.info.angle_increment_rad = rec.scans.front().angle_increment;
+  rec.info.notes = log.fov_note;
   if (laser_in_base) {
     rec.info.laser_in_base = *laser_in_base;
     rec.info.laser_in_base_source = "--laser-pose (given)";

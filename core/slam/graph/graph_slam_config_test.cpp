@@ -1,3 +1,4 @@
+#include "core/config/testing/error_of.hpp"
 #include "core/slam/graph/graph_slam_config.hpp"
 
 #include <gtest/gtest.h>
@@ -17,12 +18,7 @@ GraphSlamConfig Load(const std::string& text) {
 }
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    Load(text);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return config::testing::ErrorOf<config::ConfigError>([&] { Load(text); });
 }
 
 TEST(GraphSlamConfig, DefaultsAndOverrides) {

@@ -1,3 +1,4 @@
+#include "core/config/testing/error_of.hpp"
 #include "core/slam/rbpf/rbpf_config.hpp"
 
 #include <gtest/gtest.h>
@@ -72,12 +73,7 @@ TEST(RbpfConfig, ReadsNestedKeys) {
 
 // The message of the ConfigError that loading `text` throws ("" when it loads).
 std::string ErrorOf(const std::string& text) {
-  try {
-    Load(text);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return config::testing::ErrorOf<config::ConfigError>([&] { Load(text); });
 }
 
 TEST(RbpfConfig, ErrorsNameFileLineAndKey) {

@@ -7,7 +7,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <array>
 #include <optional>
 
 #include "core/config/yaml_reader.hpp"
@@ -24,15 +23,11 @@ struct ModuleConfigs {
   follow::FollowerConfig follow;
 };
 
-// The section names LoadPipelineConfig reads.
-inline constexpr std::array<const char*, 6> kModuleSections = {"perception", "tracker", "filter",
-                                                                "follow",     "rbpf",    "graph"};
-
 // Reads the module sections of `params` over `defaults` (e.g. the follower's footprint of the robot,
 // the run's seed in slam.rbpf.seed) — the caller reads any other section and calls params.Finish().
 // The leg model is chosen for `sensor.angle_increment_rad` unless perception.model_path is given
-// (perception::ChooseLegModel; an unknown resolution, 0, leaves it to the caller); the mount is `laser_in_base` when given (a command line override),
-// else sensor.laser_in_base. Throws config::ConfigError naming file:line:key (or the --set argument).
+// (perception::ChooseLegModel; an unknown resolution, 0, leaves it to the caller); the mount is
+// `laser_in_base` when given (a command line override), else sensor.laser_in_base. Throws config::ConfigError naming file:line:key (or the --set argument).
 ModuleConfigs LoadPipelineConfig(config::MapReader& params, const SourceInfo& sensor, ModuleConfigs defaults = {},
                                  const std::optional<Pose2>& laser_in_base = std::nullopt);
 

@@ -32,6 +32,8 @@ endfunction()
 
 # `mwf slam` on a real bag without odometry (skipped when ../shared/data is absent).
 mwf_cli_test(cli.SlamOnABagWithoutOdometry slam_bag.sh data ${MWF_SHARED_DIR})
+# `mwf track` takes --set and --config as every command (skipped when ../shared/data is absent).
+mwf_cli_test(cli.TrackTakesModuleParameters track_params.sh data ${MWF_SHARED_DIR})
 # `mwf slam` on a CARMEN log of RAWLASER1 and ODOM lines made from a real log (skipped likewise).
 mwf_cli_test(cli.SlamOnARawLaserLog slam_rawlaser.sh data ${MWF_SHARED_DIR})
 # The parameter sweep script over `mwf run --set` (simulation only).

@@ -40,6 +40,8 @@ mwf_cli_test(cli.SweepOfZeta sweep.sh scenario ${PROJECT_SOURCE_DIR})
 mwf_cli_test(cli.SimWithSet sim_set.sh scenario ${PROJECT_SOURCE_DIR})
 # Bad input to `mwf validate` and `mwf slam` (hand-made files).
 mwf_cli_test(cli.BadInputIsAClearError bad_input.sh unit)
+# bench/experiments/results_md.py (RESULTS.md from results.sh's outputs) on a tiny fake output folder.
+mwf_cli_test(cli.ResultsMdFromAFakeOutputFolder results_md.sh unit ${PROJECT_SOURCE_DIR})
 # `mwf run`'s list of written files, and far-away world coordinates rejected at load time.
 mwf_cli_test(cli.RunListsItsFilesAndRejectsFarWorlds run_checks.sh scenario)
 # The graph back end on fuzzed command lines and logs, and a run too short to map.

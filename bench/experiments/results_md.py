@@ -186,7 +186,10 @@ def carmen_section(out, parts, seeds, shared):
         row = f"| {log} |"
         for slam in results:
             r = results[slam].get(log)
-            row += " – |" if r is None else f" {r[1]}–{r[2]}, {r[3]} s |"
+            if r is None:
+                row += " – |"
+            else:  # the graph back end draws no random numbers: the same ATE at every seed
+                row += f" {r[1]} (every seed), {r[3]} s |" if r[1] == r[2] else f" {r[1]}–{r[2]}, {r[3]} s |"
         odo, gm, ca = ref.get(log, ("–", "–", "–"))
         row += f" {ate_wall(gm)} | {ate_wall(ca)} | {odo} |"
         lines.append(row)

@@ -8,8 +8,8 @@
 # (default 1: 0 leaves out the graph back end on the CARMEN logs), RESULTS (default bench/RESULTS.md).
 # Writes OUT/matrix/<slam>/, OUT/carmen/<slam>.txt (+ run folders), OUT/tracking/, OUT/speed/, OUT/parts.txt.
 set -euo pipefail
-[ -n "${MWF:-}" ] && MWF=$(readlink -f "$MWF")
-[ -n "${SHARED:-}" ] && SHARED=$(readlink -f "$SHARED")
+[ -n "${MWF:-}" ] && MWF=$(readlink -m "$MWF")
+[ -n "${SHARED:-}" ] && SHARED=$(readlink -m "$SHARED")
 cd "$(dirname "$0")/../.."
 OUT=${1:-out/results}
 SEEDS=${2:-5}
@@ -81,6 +81,7 @@ else
 fi
 
 # Whole closed-loop runs, one at a time on one core (core 0).
+echo "speed_load $(cut -d' ' -f1-3 /proc/loadavg | tr ' ' /)" >> "$parts"   # other work slows these runs
 for slam in rbpf graph; do
   echo "results.sh: whole-run speed, $slam" >&2
   t=$(date +%s)

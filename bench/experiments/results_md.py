@@ -45,7 +45,7 @@ def read_parts(out):
     for line in open(path):
         name, _, rest = line.strip().partition(" ")
         if name:
-            parts[name] = rest if rest.startswith("skipped") else int(rest)
+            parts[name] = rest if rest.startswith("skipped") or name.endswith("_load") else int(rest)
     return parts
 
 
@@ -230,7 +230,8 @@ def speed_section(out, parts):
     lines += ["Command: `taskset -c 0 mwf run worlds/scenarios/corridor_2_people.yaml --slam SLAM --seed 1 --no-bag "
               "--no-images --out OUT/speed/SLAM/rK`, three runs one after the other on one core; "
               "`timing.*` of `metrics.json`, median of the three (all three in brackets). Wall-clock figures "
-              "depend on the machine and on what else runs on it (load average at the start in the header).", "",
+              "depend on the machine and on what else runs on it (±30 % on the project's 2-core VM); the load average "
+              f"(1 / 5 / 15 min) just before these runs was {parts.get('speed_load', 'not recorded')}.", "",
               "| back end | real-time factor (×) | mean processed update (ms) | peak resident memory (MB) |",
               "|---|---|---|---|"]
     for slam in ("rbpf", "graph"):

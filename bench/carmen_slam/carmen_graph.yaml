@@ -2,8 +2,8 @@
 # 180-360 beams): 5 cm grids as the peers, every scan inserted, loosened scan-matcher priors (the
 # odometry is poor), wider real-time window, and loop closures weighted strongly (σ 2 mm / 1 mrad
 # inside the Huber loss). Use: mwf slam LOG --slam graph --slam-config bench/carmen_slam/carmen_graph.yaml.
-# Measured with shared/tools/ate.py (seed-1 degraded logs):
-#   intel 0.408 m, aces 0.579 m, freiburg-101 0.066 m.
+# Measured ATE (shared/tools/ate.py on the seed-1 degraded logs): bench/RESULTS.md, "Real data"
+# (bench/experiments/results.sh regenerates it).
 map_resolution_m: 0.05
 motion_filter:
   max_distance_m: 0.0

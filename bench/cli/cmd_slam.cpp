@@ -131,7 +131,7 @@ void WriteRunYaml(const SlamArgs& a, const runner::SourceInfo& info, const runne
   if (a.noise_seed) y["noise_seed"] = *a.noise_seed;
   YAML::Node mount(YAML::NodeType::Sequence);
   for (const double v : {m.pipeline.laser_in_base.x, m.pipeline.laser_in_base.y, m.pipeline.laser_in_base.theta})
-    mount.push_back(v);
+    mount.push_back(config::NumberNode(v));
   mount.SetStyle(YAML::EmitterStyle::Flow);
   y["laser_in_base"] = mount;
   y["laser_in_base_source"] = info.laser_in_base_source;

@@ -152,7 +152,7 @@ YAML::Node RunToYaml(const ResolvedRun& r) {
   y["parameters"] = params;
   YAML::Node mount(YAML::NodeType::Sequence);
   for (const double v : {r.pipeline.laser_in_base.x, r.pipeline.laser_in_base.y, r.pipeline.laser_in_base.theta})
-    mount.push_back(v);
+    mount.push_back(config::NumberNode(v));
   mount.SetStyle(YAML::EmitterStyle::Flow);
   y["laser_in_base"] = mount;
   if (!r.options.config.empty()) y["config"] = std::filesystem::absolute(r.options.config).string();

@@ -56,7 +56,7 @@ std::optional<std::string> FormatCommand(const MeasureCommand& c) {
       c.tag.size() > 16 || c.tag.find('\n') != std::string::npos) {
     return std::nullopt;
   }
-  std::string s = c.continuous ? "MD" : "GD";
+  std::string s = std::string(1, c.continuous ? 'M' : 'G') + (c.intensity ? 'E' : 'D');
   s += Fixed(c.start_step, 4) + Fixed(c.end_step, 4) + Fixed(c.cluster, 2);
   if (c.continuous) {
     if (!in(c.skip, 0, 9) || !in(c.num_scans, 0, 99)) return std::nullopt;
@@ -77,11 +77,13 @@ std::optional<MeasureCommand> ParseMeasureCommand(std::string_view line, std::st
       return std::nullopt;
     }
   }
-  if (body.size() < 2 || (body.substr(0, 2) != "MD" && body.substr(0, 2) != "GD")) {
-    *error = "expected an MD or GD command";
+  const std::string_view code = body.substr(0, 2);
+  if (body.size() < 2 || (code != "MD" && code != "GD" && code != "ME" && code != "GE")) {
+    *error = "expected an MD, GD, ME or GE command";
     return std::nullopt;
   }
   c.continuous = body[0] == 'M';
+  c.intensity = body[1] == 'E';
   const std::size_t want = c.continuous ? 15 : 12;
   if (body.size() != want) {
     *error = std::string(body.substr(0, 2)) + " needs " + std::to_string(want) + " characters before ';', got " +
@@ -186,17 +188,20 @@ std::optional<ScanData> DecodeScan(const Response& r, std::string* error) {
     }
     joined += r.data[i];
   }
-  if (joined.size() % 3 != 0) {
-    *error = std::to_string(joined.size()) + " distance characters, not a multiple of 3";
+  const bool with_intensity = r.echo.rfind("ME", 0) == 0 || r.echo.rfind("GE", 0) == 0;
+  const std::size_t unit = with_intensity ? 6 : 3;
+  if (joined.size() % unit != 0) {
+    *error = std::to_string(joined.size()) + " data characters, not a multiple of " + std::to_string(unit);
     return std::nullopt;
   }
   for (std::size_t i = 0; i < joined.size(); i += 3) {
     const auto v = Decode(std::string_view(joined).substr(i, 3));
     if (!v) {
-      *error = "distance " + std::to_string(i / 3) + " has characters outside the SCIP code range";
+      *error = "value " + std::to_string(i / 3) + " has characters outside the SCIP code range";
       return std::nullopt;
     }
-    s.ranges_mm.push_back(*v);
+    const bool is_intensity = with_intensity && (i / 3) % 2 == 1;
+    (is_intensity ? s.intensities : s.ranges_mm).push_back(*v);
   }
   return s;
 }
@@ -204,9 +209,44 @@ std::optional<ScanData> DecodeScan(const Response& r, std::string* error) {
 std::vector<std::string> EncodeScan(const ScanData& scan) {
   std::vector<std::string> lines{*Encode(scan.timestamp_ms & 0xffffffu, 4)};
   std::string all;
-  for (std::uint32_t r : scan.ranges_mm) all += *Encode(r > 262143u ? 262143u : r, 3);
+  auto put = [&all](std::uint32_t v) { all += *Encode(v > 262143u ? 262143u : v, 3); };
+  const bool with_intensity = !scan.intensities.empty();
+  for (std::size_t i = 0; i < scan.ranges_mm.size(); ++i) {
+    put(scan.ranges_mm[i]);
+    if (with_intensity) put(i < scan.intensities.size() ? scan.intensities[i] : 0u);
+  }
   for (std::size_t i = 0; i < all.size(); i += kLineChars) lines.push_back(all.substr(i, kLineChars));
   return lines;
+}
+
+const char* StatusMeaning(std::string_view command, std::string_view status) {
+  const std::string_view c = command.substr(0, 2);
+  if (status == "00") return "command received without error";
+  if (c == "MD" || c == "MS" || c == "ME" || c == "GD" || c == "GS" || c == "GE") {
+    if (status == "99" && c[0] == 'M') return "measurement data follow";
+    if (status == "01") return "starting step has a non-numeric value";
+    if (status == "02") return "end step has a non-numeric value";
+    if (status == "03") return "cluster count has a non-numeric value";
+    if (status == "04") return "end step is out of range";
+    if (status == "05") return "end step is smaller than starting step";
+    if (c[0] == 'M' && status == "06") return "scan interval has a non-numeric value";
+    if (c[0] == 'M' && status == "07") return "number of scans has a non-numeric value";
+    if (c[0] == 'G' && status == "10") return "laser is off (send BM first)";
+    if (status == "98") return "resumption of process after confirming normal laser operation";
+    if (status.size() == 2 && status >= "21" && status <= "49") return "processing stopped to verify an error";
+    if (status.size() == 2 && status >= "50" && status <= "97") return "hardware trouble";
+  }
+  if (c == "BM" && status == "01") return "unable to control the laser";
+  if (c == "BM" && status == "02") return "laser is already on";
+  if (c == "TM") {
+    if (status == "01") return "invalid control code";
+    if (status == "02") return "adjust mode on requested while already on";
+    if (status == "03") return "adjust mode off requested while already off";
+    if (status == "04") return "adjust mode is off when the time was requested";
+  }
+  if (status == "0C") return "abnormal command length or parameter";
+  if (status == "0E") return "undefined command";
+  return nullptr;
 }
 
 }  // namespace mwf::scip

@@ -20,11 +20,13 @@ std::optional<std::string> Encode(std::uint32_t value, int chars);
 // The value of 1..4 encoded characters; nullopt for a character outside 0x30..0x6f or a bad length.
 std::optional<std::uint32_t> Decode(std::string_view chars);
 
-// MD (continuous) or GD (single) distance acquisition: steps [start_step, end_step], `cluster`
-// adjacent steps merged into one value (their minimum), for MD every (skip + 1)-th scan, num_scans
-// scans (0 = until QT). 3-character distance encoding (MD/GD; MS/GS would use 2).
+// MD/ME (continuous) or GD/GE (single) acquisition: steps [start_step, end_step], `cluster`
+// adjacent steps merged into one value (their minimum), for MD/ME every (skip + 1)-th scan,
+// num_scans scans (0 = until QT). 3-character distance encoding (MD/GD; MS/GS would use 2); ME/GE
+// send a 3-character distance and a 3-character intensity per cluster, interleaved.
 struct MeasureCommand {
-  bool continuous = false;  // MD when true, GD when false
+  bool continuous = false;  // MD/ME when true, GD/GE when false
+  bool intensity = false;   // ME/GE (distance + intensity) when true, MD/GD when false
   int start_step = 0;
   int end_step = 1080;
   int cluster = 1;
@@ -56,17 +58,25 @@ std::optional<Response> ParseResponse(std::string_view block, std::string* error
 // VV/PP/II replies.
 std::string FormatResponse(const std::string& echo, const std::string& status, const std::vector<std::string>& data);
 
-// One measurement: sensor time stamp (ms, 24 bits) and one distance (mm) per cluster of steps.
+// One measurement: sensor time stamp (ms, 24 bits) and one distance (mm) per cluster of steps; for
+// ME/GE also one intensity per cluster (empty for MD/GD).
 struct ScanData {
   std::uint32_t timestamp_ms = 0;
   std::vector<std::uint32_t> ranges_mm;
+  std::vector<std::uint32_t> intensities;
 };
 
 // Distances of a measurement response (status "00" or "99"): first data line = 4-char time stamp, the
-// rest the concatenated 3-char distances (lines of at most 64 characters). nullopt with *error.
+// rest the concatenated 3-char values (lines of at most 64 characters; a value may be split across
+// two lines). An echo starting with ME or GE means distance/intensity pairs. nullopt with *error.
 std::optional<ScanData> DecodeScan(const Response& r, std::string* error);
-// The data lines of a measurement (time stamp line, then 64-character lines of 3-char distances);
-// distances above 262143 are clamped.
+// The data lines of a measurement (time stamp line, then 64-character lines of 3-char distances, or
+// of distance/intensity pairs when scan.intensities is not empty, missing intensities reading 0);
+// values above 262143 are clamped.
 std::vector<std::string> EncodeScan(const ScanData& scan);
+
+// The meaning of `status` in the reply to a command starting with `command` (e.g. "MD", "TM", "BM"),
+// after the SCIP 2.0 specification; nullptr for a status the codec does not know for that command.
+const char* StatusMeaning(std::string_view command, std::string_view status);
 
 }  // namespace mwf::scip

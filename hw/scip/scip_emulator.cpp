@@ -15,6 +15,14 @@
 namespace mwf::scip {
 namespace {
 
+// 6 upper-case hex digits (II TIME).
+std::string Hex6(std::uint32_t v) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  std::string s(6, '0');
+  for (int i = 5; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = kDigits[v & 0xfu];
+  return s;
+}
+
 bool SendAll(int fd, const std::string& s) {
   std::size_t sent = 0;
   while (sent < s.size()) {
@@ -25,16 +33,60 @@ bool SendAll(int fd, const std::string& s) {
   return true;
 }
 
+// MD, ME, GD or GE.
+bool IsMeasureCode(const std::string& line) {
+  return line.size() >= 2 && (line[0] == 'M' || line[0] == 'G') && (line[1] == 'D' || line[1] == 'E');
+}
+
+// The SCIP 2.0 status of an MD/ME/GD/GE command line (without LF) whose first two characters are
+// the command code: the first field that is not numeric (01 start, 02 end, 03 cluster, 06 interval,
+// 07 number of scans), 0C for a wrong length, 04 for an end step out of [amin, amax], 05 for end < start.
+std::string MeasureStatus(const std::string& line, const SensorSpec& spec) {
+  const std::string body = line.substr(0, line.find(';'));
+  const bool continuous = body[0] == 'M';
+  if (body.size() != (continuous ? 15u : 12u) || line.size() - body.size() > 17) return "0C";
+  auto numeric = [&body](std::size_t at, std::size_t n) {
+    for (std::size_t i = at; i < at + n; ++i) {
+      if (body[i] < '0' || body[i] > '9') return false;
+    }
+    return true;
+  };
+  if (!numeric(2, 4)) return "01";
+  if (!numeric(6, 4)) return "02";
+  if (!numeric(10, 2)) return "03";
+  if (continuous && !numeric(12, 1)) return "06";
+  if (continuous && !numeric(13, 2)) return "07";
+  const int start = std::stoi(body.substr(2, 4)), end = std::stoi(body.substr(6, 4));
+  if (end > spec.amax || start < spec.amin || start > spec.amax) return "04";
+  if (end < start) return "05";
+  return "00";
+}
+
 }  // namespace
 
 ScipEmulator::ScipEmulator(ScanSource source, SensorSpec spec) : source_(std::move(source)), spec_(std::move(spec)) {}
 
 ScipEmulator::~ScipEmulator() { Stop(); }
 
+std::uint32_t ScipEmulator::TimeStampLocked() const {
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - epoch_).count();
+  return (time_offset_ms_ + static_cast<std::uint32_t>(ms)) & 0xffffffu;
+}
+
+std::uint32_t ScipEmulator::TimeStamp() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return TimeStampLocked();
+}
+
+void ScipEmulator::SetTimeStamp(std::uint32_t ms) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  epoch_ = std::chrono::steady_clock::now();
+  time_offset_ms_ = ms & 0xffffffu;
+}
+
 std::string ScipEmulator::MeasurementReply(const MeasureCommand& cmd, const std::string& echo, const std::string& status) {
   const LaserScan scan = source_();
-  time_ms_ = (time_ms_ + static_cast<std::uint32_t>(60000 / spec_.scan_rpm)) & 0xffffffu;
-  return FormatResponse(echo, status, EncodeScan(ScipFromScan(scan, cmd, time_ms_, spec_)));
+  return FormatResponse(echo, status, EncodeScan(ScipFromScan(scan, cmd, TimeStampLocked(), spec_)));
 }
 
 std::string ScipEmulator::Respond(const std::string& line) {
@@ -42,7 +94,7 @@ std::string ScipEmulator::Respond(const std::string& line) {
   const std::string cmd = line.substr(0, line.find(';'));
   if (cmd == "VV") {
     return FormatResponse(line, "00", {"VEND:mwf emulator;", "PROD:SOKUIKI Sensor " + spec_.model + ";",
-                                       "FIRM:mwf-1.0;", "PROT:SCIP 2.0;", "SERI:H0000000;"});
+                                       "FIRM:1.0.0(25/Dec./2026) mwf emulator;", "PROT:SCIP 2.0;", "SERI:H0000000;"});
   }
   if (cmd == "PP") {
     return FormatResponse(line, "00",
@@ -55,7 +107,26 @@ std::string ScipEmulator::Respond(const std::string& line) {
     return FormatResponse(line, "00",
                           {"MODL:" + spec_.model + ";", std::string("LASR:") + (laser_on_ ? "ON" : "OFF") + ";",
                            "SCSP:" + std::to_string(spec_.scan_rpm) + ";", "MESM:Measuring by Sensitive Mode;",
-                           "SBPS:Ethernet 100 [Mbps];", "TIME:" + *Encode(time_ms_, 4) + ";", "STAT:Stable 000 no error.;"});
+                           "SBPS:Ethernet 100 [Mbps];", "TIME:" + Hex6(TimeStampLocked()) + ";", "STAT:Stable 000 no error.;"});
+  }
+  if (cmd.size() == 3 && cmd.rfind("TM", 0) == 0) {
+    // TM0 adjust mode on (laser off), TM1 time request (in adjust mode only), TM2 adjust mode off.
+    if (cmd[2] == '0') {
+      if (adjust_mode_) return FormatResponse(line, "02", {});
+      adjust_mode_ = true;
+      laser_on_ = false;
+      return FormatResponse(line, "00", {});
+    }
+    if (cmd[2] == '1') {
+      if (!adjust_mode_) return FormatResponse(line, "04", {});
+      return FormatResponse(line, "00", {*Encode(TimeStampLocked(), 4)});
+    }
+    if (cmd[2] == '2') {
+      if (!adjust_mode_) return FormatResponse(line, "03", {});
+      adjust_mode_ = false;
+      return FormatResponse(line, "00", {});
+    }
+    return FormatResponse(line, "01", {});
   }
   if (cmd == "BM") {
     const bool was_on = laser_on_;
@@ -64,15 +135,14 @@ std::string ScipEmulator::Respond(const std::string& line) {
   }
   if (cmd == "QT" || cmd == "RS" || cmd == "SCIP2.0") {
     laser_on_ = false;
+    if (cmd == "RS") adjust_mode_ = false;
     return FormatResponse(line, "00", {});
   }
-  if (cmd == "TM0" || cmd == "TM2") return FormatResponse(line, "00", {});
-  if (cmd == "TM1") return FormatResponse(line, "00", {*Encode(time_ms_, 4)});
-  if (cmd.rfind("GD", 0) == 0 || cmd.rfind("MD", 0) == 0) {
+  if (IsMeasureCode(cmd)) {
+    const std::string status = MeasureStatus(line, spec_);
     std::string error;
-    const auto m = ParseMeasureCommand(line, &error);
-    if (!m) return FormatResponse(line, "01", {});
-    if (m->end_step > spec_.amax || m->start_step < spec_.amin) return FormatResponse(line, "04", {});
+    const auto m = status == "00" ? ParseMeasureCommand(line, &error) : std::nullopt;
+    if (!m) return FormatResponse(line, status == "00" ? "0C" : status, {});
     if (!m->continuous) {
       if (!laser_on_) return FormatResponse(line, "10", {});  // GD needs BM first (laser off)
       return MeasurementReply(*m, line, "00");
@@ -157,8 +227,9 @@ void ScipEmulator::ServeClient(int fd) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) continue;
         std::string error;
-        const auto m = line.rfind("MD", 0) == 0 ? ParseMeasureCommand(line, &error) : std::nullopt;
-        if (m && m->num_scans == 0 && m->end_step <= spec_.amax) {
+        const bool continuous = IsMeasureCode(line) && line[0] == 'M' && MeasureStatus(line, spec_) == "00";
+        const auto m = continuous ? ParseMeasureCommand(line, &error) : std::nullopt;
+        if (m && m->num_scans == 0) {
           // Endless MD: acknowledge, then stream at the scan period until QT.
           if (!SendAll(fd, Respond(line))) return;
           streaming = true;

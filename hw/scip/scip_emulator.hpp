@@ -1,9 +1,11 @@
-// A SCIP 2.0 sensor emulator: answers VV, PP, II, BM, QT, RS, TM, SCIP2.0, GD and MD like a UTM-30LX,
+// A SCIP 2.0 sensor emulator: answers VV, PP, II, BM, QT, RS, TM0/1/2, SCIP2.0, GD, GE, MD and ME like a
+// UTM-30LX (reply formats in hw/scip/README.md),
 // with distances taken from a scan source (e.g. the simulator's laser), over TCP on 127.0.0.1 (the
 // UTM-30LX's Ethernet sibling UST/UTM-30LX-EW speaks the same protocol over TCP).
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <mutex>
@@ -17,7 +19,7 @@ namespace mwf::scip {
 
 class ScipEmulator {
  public:
-  // Returns the scan to report for the next measurement (called once per GD and per MD scan).
+  // Returns the scan to report for the next measurement (called once per GD/GE and per MD/ME scan).
   using ScanSource = std::function<LaserScan()>;
 
   explicit ScipEmulator(ScanSource source, SensorSpec spec = {});
@@ -34,6 +36,12 @@ class ScipEmulator {
   // thread until Stop(); MD scans are paced at the scan period. Throws std::runtime_error on
   // socket errors.
   void Start(std::uint16_t port = 0);
+  // The sensor's time stamp: ms since construction plus an offset, modulo 2^24 (24-bit clock, as
+  // reported by TM1, II TIME and every scan).
+  std::uint32_t TimeStamp();
+  // Sets the current time stamp (e.g. close to 2^24 to test the wrap); the clock keeps running.
+  void SetTimeStamp(std::uint32_t ms);
+
   // The bound port (after Start).
   std::uint16_t port() const { return port_; }
   // Stops serving and joins the thread; idempotent.
@@ -41,6 +49,7 @@ class ScipEmulator {
 
  private:
   std::string MeasurementReply(const MeasureCommand& cmd, const std::string& echo, const std::string& status);
+  std::uint32_t TimeStampLocked() const;
   void Serve();
   void ServeClient(int fd);
 
@@ -48,7 +57,9 @@ class ScipEmulator {
   SensorSpec spec_;
   std::mutex mutex_;  // guards source_, laser_on_ and the time stamp between Respond and the server
   bool laser_on_ = false;
-  std::uint32_t time_ms_ = 0;
+  bool adjust_mode_ = false;  // between TM0 and TM2
+  std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+  std::uint32_t time_offset_ms_ = 0;
   int listen_fd_ = -1;
   std::uint16_t port_ = 0;
   std::atomic<bool> stop_{false};

@@ -29,7 +29,9 @@ LaserScan ScanFromScip(const ScanData& data, const MeasureCommand& cmd, double s
 
 // The measurement `cmd` would return for `scan` (a scan in the sensor's own geometry, e.g. the
 // simulated UTM-30LX): each step takes the beam nearest its angle, a cluster the minimum of its steps,
-// a no-return reads 1 (SCIP error code), ranges rounded to mm.
+// a no-return reads 1 (SCIP error code), ranges rounded to mm. For an ME/GE `cmd` also the intensity
+// of each cluster's chosen step: the scan's intensity, or 4e6 / range_mm when the scan has none
+// (0 for a no-return).
 ScanData ScipFromScan(const LaserScan& scan, const MeasureCommand& cmd, std::uint32_t timestamp_ms,
                       const SensorSpec& spec = {});
 

@@ -75,6 +75,9 @@ std::optional<ScanData> DecodeScan(const Response& r, std::string* error);
 // values above 262143 are clamped.
 std::vector<std::string> EncodeScan(const ScanData& scan);
 
+// Milliseconds from sensor time stamp `from` to `to` on the 24-bit clock (wraps at 2^24).
+inline std::uint32_t StampDelta(std::uint32_t from, std::uint32_t to) { return (to - from) & 0xffffffu; }
+
 // The meaning of `status` in the reply to a command starting with `command` (e.g. "MD", "TM", "BM"),
 // after the SCIP 2.0 specification; nullptr for a status the codec does not know for that command.
 const char* StatusMeaning(std::string_view command, std::string_view status);

@@ -7,7 +7,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "hw/scip/scip_client.hpp"
 #include "hw/scip/scip_codec.hpp"
@@ -235,6 +238,139 @@ TEST(ScipClient, GrabsScansFromTheEmulator) {
   EXPECT_EQ(client.Command("VV").status, "00");
   EXPECT_THROW(ScipTcpClient("127.0.0.1", 1, 100), std::runtime_error);  // nothing listens on port 1
   EXPECT_THROW(ScipTcpClient("localhost", emu.port(), 100), std::runtime_error);  // IPv4 literal only
+}
+
+// The value of info line `key` ("FIRM") in a VV/PP/II reply, without the ';'.
+std::string Info(const Response& r, const std::string& key) {
+  for (const std::string& l : r.data) {
+    if (l.rfind(key + ":", 0) == 0 && l.back() == ';') return l.substr(key.size() + 1, l.size() - key.size() - 2);
+  }
+  return "";
+}
+
+TEST(ScipEmulator, InfoRepliesFollowTheSpecification) {
+  ScipEmulator emu([] { return SimScan(); });
+  std::string err;
+  const auto vv = ParseResponse(emu.Respond("VV"), &err);  // every line's own sum checked
+  ASSERT_TRUE(vv) << err;
+  ASSERT_EQ(vv->data.size(), 5u);
+  const char* keys[] = {"VEND", "PROD", "FIRM", "PROT", "SERI"};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(vv->data[i].rfind(std::string(keys[i]) + ":", 0), 0u) << vv->data[i];
+  const std::string firm = Info(*vv, "FIRM");
+  ASSERT_FALSE(firm.empty());
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(firm[0]))) << firm;  // a version number first
+  EXPECT_EQ(Info(*vv, "PROT"), "SCIP 2.0");
+  const auto ii = ParseResponse(emu.Respond("II"), &err);
+  ASSERT_TRUE(ii) << err;
+  ASSERT_EQ(ii->data.size(), 7u);
+  const char* ii_keys[] = {"MODL", "LASR", "SCSP", "MESM", "SBPS", "TIME", "STAT"};
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(ii->data[i].rfind(std::string(ii_keys[i]) + ":", 0), 0u) << ii->data[i];
+  emu.SetTimeStamp(0xabcdef);
+  const std::string time = Info(*ParseResponse(emu.Respond("II"), &err), "TIME");
+  ASSERT_EQ(time.size(), 6u);
+  const unsigned long t = std::stoul(time, nullptr, 16);
+  EXPECT_GE(t, 0xabcdefu);
+  EXPECT_LT(t, 0xabcdefu + 1000u);
+}
+
+TEST(ScipEmulator, StatusCodesOfTheSpecification) {
+  ScipEmulator emu([] { return SimScan(); });
+  std::string err;
+  auto status = [&](const std::string& cmd) {
+    const auto r = ParseResponse(emu.Respond(cmd), &err);
+    return r ? r->status : "parse error: " + err;
+  };
+  EXPECT_EQ(status("MD00x0108001000"), "01");
+  EXPECT_EQ(status("MD0000108x01000"), "02");
+  EXPECT_EQ(status("MD000010800x000"), "03");
+  EXPECT_EQ(status("MD0000200001000"), "04");
+  EXPECT_EQ(status("MD0100005001000"), "05");
+  EXPECT_EQ(status("MD000010800100x"), "07");
+  EXPECT_EQ(status("MD00001080010x0"), "07");
+  EXPECT_EQ(status("MD0000108001x00"), "06");
+  EXPECT_EQ(status("MD00001080"), "0C");
+  EXPECT_EQ(status("GE0000108001"), "10");  // laser off
+  EXPECT_EQ(status("HELLO"), "0E");
+  EXPECT_EQ(status("BM"), "00");
+  EXPECT_EQ(status("BM"), "02");
+  // TM: 04 before adjust mode, 02 twice on, 03 twice off, 01 bad control code.
+  EXPECT_EQ(status("TM1"), "04");
+  EXPECT_EQ(status("TM0"), "00");
+  EXPECT_EQ(status("TM0"), "02");
+  EXPECT_EQ(status("TM1"), "00");
+  EXPECT_EQ(status("TM2"), "00");
+  EXPECT_EQ(status("TM2"), "03");
+  EXPECT_EQ(status("TM3"), "01");
+}
+
+TEST(ScipEmulator, Tm1TimeStampRunsAndWrapsAt24Bits) {
+  ScipEmulator emu([] { return SimScan(); });
+  std::string err;
+  ASSERT_EQ(ParseResponse(emu.Respond("TM0"), &err)->status, "00");
+  auto tm1 = [&] {
+    const auto r = ParseResponse(emu.Respond("TM1"), &err);
+    EXPECT_TRUE(r && r->status == "00" && r->data.size() == 1u && r->data[0].size() == 4u) << err;
+    return r && !r->data.empty() ? Decode(r->data[0]).value_or(0) : 0u;
+  };
+  emu.SetTimeStamp((1u << 24) - 15);
+  const std::uint32_t a = tm1();
+  std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  const std::uint32_t b = tm1();
+  EXPECT_GE(a, (1u << 24) - 15);
+  EXPECT_LT(b, 1000u);  // wrapped
+  EXPECT_GE(StampDelta(a, b), 40u);
+  EXPECT_LT(StampDelta(a, b), 1000u);
+  // Scans carry the same clock.
+  ASSERT_EQ(ParseResponse(emu.Respond("TM2"), &err)->status, "00");
+  emu.Respond("BM");
+  const auto scan = DecodeScan(*ParseResponse(emu.Respond("GD0000108001"), &err), &err);
+  ASSERT_TRUE(scan) << err;
+  EXPECT_LT(StampDelta(b, scan->timestamp_ms), 1000u);
+}
+
+TEST(ScipClient, VersionIntensitiesAndTimeStampsFromTheEmulator) {
+  ScipEmulator emu([] {
+    LaserScan s = SimScan();
+    s.intensities.assign(s.ranges.size(), 0.0f);
+    s.intensities[540] = 4321.0f;
+    return s;
+  });
+  emu.Start(0);
+  ScipTcpClient client("127.0.0.1", emu.port(), 2000);
+  // VV: the firmware version.
+  const Response vv = client.Command("VV");
+  EXPECT_EQ(vv.status, "00");
+  const std::string firm = Info(vv, "FIRM");
+  EXPECT_EQ(firm.substr(0, 6), "1.0.0(") << firm;
+  // ME, one scan: acknowledgement, then a "99" block with distance/intensity pairs.
+  const Response ack = client.Command("ME0000108001001");
+  EXPECT_EQ(ack.status, "00");
+  const Response me = client.ReadResponse();
+  EXPECT_EQ(me.status, "99");
+  EXPECT_EQ(me.echo, "ME0000108001000");
+  std::string err;
+  const auto data = DecodeScan(me, &err);
+  ASSERT_TRUE(data) << err;
+  ASSERT_EQ(data->ranges_mm.size(), 1081u);
+  ASSERT_EQ(data->intensities.size(), 1081u);
+  EXPECT_EQ(data->ranges_mm[540], ScipFromScan(SimScan(), MeasureCommand{}, 0).ranges_mm[540]);
+  EXPECT_EQ(data->intensities[540], 4321u);
+  EXPECT_EQ(data->intensities[541], 0u);
+  const LaserScan scan = ScanFromScip(*data, *ParseMeasureCommand("ME0000108001001", &err), 0.0);
+  ASSERT_EQ(scan.intensities.size(), 1081u);
+  EXPECT_FLOAT_EQ(scan.intensities[540], 4321.0f);
+  // TM0, TM1 twice: the time stamps increase with wall time; TM2.
+  EXPECT_EQ(client.Command("TM0").status, "00");
+  const Response t1 = client.Command("TM1");
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  const Response t2 = client.Command("TM1");
+  EXPECT_EQ(client.Command("TM2").status, "00");
+  ASSERT_EQ(t1.data.size(), 1u);
+  ASSERT_EQ(t2.data.size(), 1u);
+  const std::uint32_t a = Decode(t1.data[0]).value_or(0), b = Decode(t2.data[0]).value_or(0);
+  EXPECT_GE(StampDelta(a, b), 30u);
+  EXPECT_LT(StampDelta(a, b), 2000u);
+  emu.Stop();
 }
 
 }  // namespace

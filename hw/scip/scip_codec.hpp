@@ -1,6 +1,8 @@
 // SCIP 2.0 (Hokuyo "Communication Protocol Specification For SCIP2.0 Standard") codec: the 6-bit
 // character encoding of 2/3/4-character values, the line checksum, MD/GD measurement commands and
 // the framing of responses (echo line, status line, data lines each with a checksum, blank line).
+// The reply formats and status codes implemented, with the specification sections they follow, are
+// listed in hw/scip/README.md.
 #pragma once
 
 #include <cstdint>

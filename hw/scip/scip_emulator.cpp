@@ -249,7 +249,7 @@ void ScipEmulator::ServeClient(int fd) {
         reply = MeasurementReply(stream_cmd, stream_line, "99");
       }
       if (!SendAll(fd, reply)) return;
-      next += period;
+      next += period * (stream_cmd.skip + 1);  // every (interval + 1)-th scan
     }
   }
 }

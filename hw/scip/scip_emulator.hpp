@@ -27,14 +27,14 @@ class ScipEmulator {
   ScipEmulator(const ScipEmulator&) = delete;
   ScipEmulator& operator=(const ScipEmulator&) = delete;
 
-  // The complete reply to one command line (without its LF), as the sensor would send it; an MD
+  // The complete reply to one command line (without its LF), as the sensor would send it; an MD/ME
   // command returns its acknowledgement followed by its num_scans scans (num_scans 0 = endless is
   // served by the TCP loop only; here it gives the acknowledgement alone). No sockets involved.
   std::string Respond(const std::string& line);
 
   // Listens on 127.0.0.1:`port` (0 = a free port) and serves one client at a time on a background
-  // thread until Stop(); MD scans are paced at the scan period. Throws std::runtime_error on
-  // socket errors.
+  // thread until Stop(); endless MD/ME scans are paced at (scan interval + 1) scan periods. Throws
+  // std::runtime_error on socket errors.
   void Start(std::uint16_t port = 0);
   // The sensor's time stamp: ms since construction plus an offset, modulo 2^24 (24-bit clock, as
   // reported by TM1, II TIME and every scan).

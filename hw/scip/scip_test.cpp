@@ -215,6 +215,29 @@ TEST(ScipEmulator, ServesOverTcp) {
   emu.Stop();
 }
 
+TEST(ScipEmulator, EndlessMeStreamHonoursTheScanInterval) {
+  ScipEmulator emu([] { return SimScan(); });
+  emu.Start(0);
+  ScipTcpClient client("127.0.0.1", emu.port(), 2000);
+  // Interval 1: every 2nd scan, i.e. one block per 50 ms at 2400 rpm, stamped by the 24-bit clock.
+  EXPECT_EQ(client.Command("ME0000108001100").status, "00");
+  std::vector<std::uint32_t> stamps;
+  std::string err;
+  for (int i = 0; i < 6; ++i) {
+    const Response r = client.ReadResponse();
+    EXPECT_EQ(r.status, "99");
+    EXPECT_EQ(r.echo, "ME0000108001100");
+    const auto d = DecodeScan(r, &err);
+    ASSERT_TRUE(d) << err;
+    EXPECT_EQ(d->intensities.size(), 1081u);
+    stamps.push_back(d->timestamp_ms);
+  }
+  const double mean = StampDelta(stamps[1], stamps.back()) / 4.0;  // the first block may be late
+  EXPECT_GT(mean, 40.0);
+  EXPECT_LT(mean, 80.0);
+  emu.Stop();  // ends the stream (a QT here could race the next block)
+}
+
 TEST(ScipClient, GrabsScansFromTheEmulator) {
   int calls = 0;
   ScipEmulator emu([&] {

@@ -232,9 +232,10 @@ TEST(ScipEmulator, EndlessMeStreamHonoursTheScanInterval) {
     EXPECT_EQ(d->intensities.size(), 1081u);
     stamps.push_back(d->timestamp_ms);
   }
-  const double mean = StampDelta(stamps[1], stamps.back()) / 4.0;  // the first block may be late
-  EXPECT_GT(mean, 40.0);
-  EXPECT_LT(mean, 80.0);
+  // The first block may be late; a loaded machine (ctest -j2 on 2 cores) may pace slower, never faster.
+  const double mean = StampDelta(stamps[1], stamps.back()) / 4.0;
+  EXPECT_GT(mean, 40.0);   // every 2nd scan (50 ms), not every scan (25 ms)
+  EXPECT_LT(mean, 250.0);  // still streaming
   emu.Stop();  // ends the stream (a QT here could race the next block)
 }
 

@@ -105,9 +105,20 @@ runner::ModuleConfigs Configs(const SlamArgs& a, const std::vector<config::Overr
     m.slam.backend = a.backend;
     m.slam.rbpf.seed = a.seed;
     if (a.resolution != 0.0) slam::SetMapResolution(m.slam, a.resolution);
-    // The back end checks its configuration; a message about a value the command line set says so.
+  });
+  m.pipeline.track_people = a.filter == "on";
+  m.pipeline.filter_enabled = true;
+  return m;
+}
+
+// The back end of `m`, which checks its configuration; a message about a value the command line
+// set says so.
+std::unique_ptr<slam::Slam> MakeBackend(const SlamArgs& a, const std::vector<config::Override>& overrides,
+                                        const runner::ModuleConfigs& m, const std::optional<Pose2>& laser_pose) {
+  std::unique_ptr<slam::Slam> s;
+  config::WithOverrideNames(overrides, "parameters", [&] {
     try {
-      slam::MakeSlam(m.slam, m.pipeline.laser_in_base);
+      s = slam::MakeSlam(m.slam, m.pipeline.laser_in_base);
     } catch (const config::ConfigError& e) {
       std::string note;
       if (a.resolution != 0.0) note += "; --resolution sets map_resolution_m and submaps.resolution_m";
@@ -115,9 +126,7 @@ runner::ModuleConfigs Configs(const SlamArgs& a, const std::vector<config::Overr
       throw config::ConfigError(e.what() + note);
     }
   });
-  m.pipeline.track_people = a.filter == "on";
-  m.pipeline.filter_enabled = true;
-  return m;
+  return s;
 }
 
 // DIR/run.yaml: the log, the back end, the mount used (and where it came from) and every module's
@@ -129,11 +138,7 @@ void WriteRunYaml(const SlamArgs& a, const runner::SourceInfo& info, const runne
   y["slam"] = a.backend;
   y["filter"] = a.filter == "on";
   if (a.noise_seed) y["noise_seed"] = *a.noise_seed;
-  YAML::Node mount(YAML::NodeType::Sequence);
-  for (const double v : {m.pipeline.laser_in_base.x, m.pipeline.laser_in_base.y, m.pipeline.laser_in_base.theta})
-    mount.push_back(config::NumberNode(v));
-  mount.SetStyle(YAML::EmitterStyle::Flow);
-  y["laser_in_base"] = mount;
+  y["laser_in_base"] = runner::MountToYaml(m.pipeline.laser_in_base);
   y["laser_in_base_source"] = info.laser_in_base_source;
   if (!info.notes.empty()) y["read"] = info.notes;
   y["parameters"] = runner::ToYaml(m);
@@ -154,14 +159,15 @@ void RunSlam(const SlamArgs& a) {
     for (const config::Override& o : overrides)
       if (o.keys.front() == "perception" || o.keys.front() == "tracker" || o.keys.front() == "filter")
         throw config::ConfigError(o.source + ": the people tracker and filter are off; add --filter on");
-  Configs(a, overrides, runner::SourceInfo{}, laser_pose);  // every value checked before the log is read
+  // Every value checked before the log is read.
+  MakeBackend(a, overrides, Configs(a, overrides, runner::SourceInfo{}, laser_pose), laser_pose);
   const runner::Recording rec = LoadRecording(a, laser_pose);
   const runner::ModuleConfigs m = Configs(a, overrides, rec.info, laser_pose);
 
   using Clock = std::chrono::steady_clock;
   auto clock_s = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
   // The back end's own AddScan calls are timed (the tracker and filter apart).
-  auto timed = std::make_unique<run::TimedSlam>(slam::MakeSlam(m.slam, m.pipeline.laser_in_base), clock_s);
+  auto timed = std::make_unique<run::TimedSlam>(MakeBackend(a, overrides, m, laser_pose), clock_s);
   const run::TimedSlam& timing = *timed;
   pipeline::Pipeline pipe = m.pipeline.track_people
                                 ? pipeline::Pipeline(m.pipeline, perception::LegDetector(m.pipeline.perception), std::move(timed))

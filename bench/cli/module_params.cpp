@@ -1,6 +1,6 @@
 #include "bench/cli/module_params.hpp"
 
-#include <stdexcept>
+#include "core/runner/pipeline_config.hpp"
 
 namespace mwf::cli {
 
@@ -22,14 +22,7 @@ void AddParamOptions(CLI::App* c, ParamArgs& a, bool slam_config) {
 }
 
 std::vector<config::Override> ParamOverrides(const ParamArgs& a, const std::string& backend) {
-  std::vector<config::Override> out;
-  if (!a.config.empty()) out = config::OverridesFromFile(a.config);
-  if (!a.slam_config.empty()) {
-    if (backend == "none") throw std::invalid_argument("--slam-config needs a SLAM back end (--slam rbpf or graph)");
-    for (config::Override& o : config::OverridesFromFile(a.slam_config, {backend})) out.push_back(std::move(o));
-  }
-  for (const std::string& arg : a.set) out.push_back(config::ParseOverride(arg));
-  return out;
+  return runner::ModuleOverrides(a.config, a.slam_config, backend, a.set);
 }
 
 YAML::Node ParamDocument(const std::vector<config::Override>& overrides) {

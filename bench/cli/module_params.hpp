@@ -23,8 +23,8 @@ struct ParamArgs {
 // Adds --config, --set and (with `slam_config`) --slam-config to the command.
 void AddParamOptions(CLI::App* command, ParamArgs& args, bool slam_config);
 
-// The overrides of `args` in order: the --config file's values, --slam-config's below `backend`,
-// then every --set. Throws config::ConfigError naming the file or argument.
+// The overrides of `args` in order (runner::ModuleOverrides): the --config file's values,
+// --slam-config's below `backend`, then every --set.
 std::vector<config::Override> ParamOverrides(const ParamArgs& args, const std::string& backend);
 
 // The module parameters they make (a mapping, "parameters" in messages).

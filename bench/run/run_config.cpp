@@ -53,23 +53,8 @@ ResolvedRun ResolveRun(const RunOptions& options) {
   if (options.slam != "rbpf" && options.slam != "graph" && options.slam != "none")
     throw std::invalid_argument("--slam must be rbpf, graph or none, got '" + options.slam + "'");
   r.scenario = scenario::LoadScenario(options.scenario_path);
-  if (!options.config.empty())
-    for (config::Override& o : config::OverridesFromFile(options.config)) {
-      config::ApplyOverride(r.scenario.parameters, o, "parameters");
-      r.overrides.push_back(std::move(o));
-    }
-  if (!options.slam_config.empty()) {
-    if (options.slam == "none")
-      throw std::invalid_argument("--slam-config needs a SLAM back end (--slam rbpf or graph)");
-    for (config::Override& o : config::OverridesFromFile(options.slam_config, {options.slam})) {
-      config::ApplyOverride(r.scenario.parameters, o, "parameters");
-      r.overrides.push_back(std::move(o));
-    }
-  }
-  for (const std::string& arg : options.set) {
-    r.overrides.push_back(config::ParseOverride(arg));
-    config::ApplyOverride(r.scenario.parameters, r.overrides.back(), "parameters");
-  }
+  r.overrides = runner::ModuleOverrides(options.config, options.slam_config, options.slam, options.set);
+  for (const config::Override& o : r.overrides) config::ApplyOverride(r.scenario.parameters, o, "parameters");
   r.seed = options.seed.value_or(r.scenario.seed);
   config::WithOverrideNames(r.overrides, "parameters", [&] { ResolveModules(r); });
   r.follow_enabled = options.drive == Drive::kFollow || (options.drive == Drive::kAuto && HasLeader(r.scenario));
@@ -101,12 +86,9 @@ void ResolveModules(ResolvedRun& r) {
   defaults.follow.safety.footprint_front_m = r.scenario.robot.footprint.length_m / 2.0;
   defaults.follow.safety.footprint_half_width_m = r.scenario.robot.footprint.width_m / 2.0;
   defaults.slam.rbpf.seed = r.seed;
-  runner::ModuleConfigs m = runner::LoadPipelineConfig(params, sim::SimSourceInfo(r.scenario, r.sim), defaults);
-  m.pipeline.filter_enabled = options.filter;
-  r.pipeline = m.pipeline;
-  r.follow = m.follow;
-  r.slam = m.slam;
-  r.slam.backend = options.slam;
+  r.modules = runner::LoadPipelineConfig(params, sim::SimSourceInfo(r.scenario, r.sim), defaults);
+  r.modules.pipeline.filter_enabled = options.filter;
+  r.modules.slam.backend = options.slam;
 
   config::MapReader faults = params.Child("faults");
   r.faults.scan_dropouts = LoadDropouts(faults, "scan_dropouts");
@@ -131,11 +113,7 @@ YAML::Node RunToYaml(const ResolvedRun& r) {
   y["simulator"] = sim::SimConfigToYaml(r.sim);
   // Every module's resolved values (each config's ToYaml), not the patched input: usable as a
   // scenario's `parameters:` or `--config` file to rerun with exactly these values.
-  runner::ModuleConfigs m;
-  m.pipeline = r.pipeline;
-  m.follow = r.follow;
-  m.slam = r.slam;
-  YAML::Node params = runner::ToYaml(m);
+  YAML::Node params = runner::ToYaml(r.modules);
   YAML::Node faults;
   for (const auto& [key, list] : {std::pair{"scan_dropouts", &r.faults.scan_dropouts}, std::pair{"odom_dropouts", &r.faults.odom_dropouts}}) {
     YAML::Node seq(YAML::NodeType::Sequence);
@@ -150,11 +128,7 @@ YAML::Node RunToYaml(const ResolvedRun& r) {
   }
   params["faults"] = faults;
   y["parameters"] = params;
-  YAML::Node mount(YAML::NodeType::Sequence);
-  for (const double v : {r.pipeline.laser_in_base.x, r.pipeline.laser_in_base.y, r.pipeline.laser_in_base.theta})
-    mount.push_back(config::NumberNode(v));
-  mount.SetStyle(YAML::EmitterStyle::Flow);
-  y["laser_in_base"] = mount;
+  y["laser_in_base"] = runner::MountToYaml(r.modules.pipeline.laser_in_base);
   if (!r.options.config.empty()) y["config"] = std::filesystem::absolute(r.options.config).string();
   if (!r.options.slam_config.empty()) y["slam_config"] = std::filesystem::absolute(r.options.slam_config).string();
   if (!r.options.set.empty()) {

@@ -12,7 +12,7 @@
 #include "core/config/yaml_override.hpp"
 #include "core/follow/follower.hpp"
 #include "core/pipeline/pipeline.hpp"
-#include "core/slam/factory/slam_factory.hpp"
+#include "core/runner/pipeline_config.hpp"
 #include "sim/engine/sim_config.hpp"
 #include "sim/engine/sim_source.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -51,11 +51,10 @@ struct ResolvedRun {
   scenario::Scenario scenario;
   std::uint64_t seed = 1;
   sim::SimConfig sim;
-  pipeline::PipelineConfig pipeline;
-  follow::FollowerConfig follow;
+  // The robot-side modules as every command resolves them (modules.slam.backend = options.slam).
+  runner::ModuleConfigs modules;
   FaultConfig faults;
-  slam::SlamConfig slam;       // both back ends' configurations (options.slam chooses)
-  // options.slam_config's values and options.set, parsed (already in scenario.parameters)
+  // options.config's, options.slam_config's values and options.set, parsed (already in scenario.parameters)
   std::vector<config::Override> overrides;
   bool follow_enabled = false;
   std::string out_dir;

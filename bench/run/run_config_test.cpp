@@ -35,7 +35,7 @@ TEST(RunConfig, RunYamlParametersAreTheResolvedValuesAndRerunAsAConfig) {
   EXPECT_EQ(y["parameters"]["tracker"]["gate_m"].as<double>(), 0.3);
   EXPECT_EQ(y["parameters"]["rbpf"]["particles"].as<int>(), 7);
   EXPECT_TRUE(y["parameters"]["graph"]["submaps"].IsMap()) << "the back end not chosen is recorded too";
-  EXPECT_EQ(y["parameters"]["perception"]["model_path"].as<std::string>(), r.pipeline.perception.model_path);
+  EXPECT_EQ(y["parameters"]["perception"]["model_path"].as<std::string>(), r.modules.pipeline.perception.model_path);
   const std::string file = ::testing::TempDir() + "/mwf_run_yaml_parameters.yaml";
   std::ofstream(file) << y["parameters"];
   RunOptions again = Options({});
@@ -48,13 +48,13 @@ TEST(RunConfig, SetOverridesModuleParameters) {
   const ResolvedRun base = ResolveRun(Options({}));
   const ResolvedRun r = ResolveRun(Options({"filter.zeta_m=0.5", "perception.cluster_distance_m=0.1",
                                             "laser.noise_near_bound_m=0.02", "rbpf.particles=12", "filter.zeta_m=0.45"}));
-  EXPECT_EQ(r.pipeline.filter.zeta_m, 0.45);  // the last of two wins
-  EXPECT_NE(base.pipeline.filter.zeta_m, 0.45);
-  EXPECT_EQ(r.pipeline.perception.cluster_distance_m, 0.1);
+  EXPECT_EQ(r.modules.pipeline.filter.zeta_m, 0.45);  // the last of two wins
+  EXPECT_NE(base.modules.pipeline.filter.zeta_m, 0.45);
+  EXPECT_EQ(r.modules.pipeline.perception.cluster_distance_m, 0.1);
   EXPECT_EQ(r.sim.laser.noise_near_bound_m, 0.02);
-  EXPECT_EQ(r.slam.rbpf.particles, 12);
+  EXPECT_EQ(r.modules.slam.rbpf.particles, 12);
   // Untouched modules keep the scenario's values.
-  EXPECT_EQ(r.pipeline.tracker.delta_m, base.pipeline.tracker.delta_m);
+  EXPECT_EQ(r.modules.pipeline.tracker.delta_m, base.modules.pipeline.tracker.delta_m);
   const YAML::Node y = RunToYaml(r);
   EXPECT_EQ(y["parameters"]["filter"]["zeta_m"].as<double>(), 0.45);
   ASSERT_EQ(y["set"].size(), 5u);
@@ -95,16 +95,16 @@ TEST(RunConfig, SlamConfigFileGoesOverTheScenarioAndUnderSet) {
   RunOptions o = Options({"rbpf.particles=12"});
   o.slam_config = WriteFile("rbpf.yaml", "particles: 10\nlinear_update_m: 0.1\nmatcher: {sigma: 0.08}\n");
   const ResolvedRun r = ResolveRun(o);
-  EXPECT_EQ(r.slam.rbpf.particles, 12);  // --set wins
-  EXPECT_EQ(r.slam.rbpf.linear_update_m, 0.1);
-  EXPECT_EQ(r.slam.rbpf.matcher.sigma, 0.08);
+  EXPECT_EQ(r.modules.slam.rbpf.particles, 12);  // --set wins
+  EXPECT_EQ(r.modules.slam.rbpf.linear_update_m, 0.1);
+  EXPECT_EQ(r.modules.slam.rbpf.matcher.sigma, 0.08);
   const YAML::Node y = RunToYaml(r);
   EXPECT_EQ(y["slam_config"].as<std::string>(), std::filesystem::absolute(o.slam_config).string());
   EXPECT_EQ(y["parameters"]["rbpf"]["linear_update_m"].as<double>(), 0.1);
   // For the graph back end the same file's keys go below parameters.graph.
   RunOptions g = Options({}, "graph");
   g.slam_config = WriteFile("graph.yaml", "submaps: {num_range_data: 35}\n");
-  EXPECT_EQ(ResolveRun(g).slam.graph.submaps.num_range_data, 35);
+  EXPECT_EQ(ResolveRun(g).modules.slam.graph.submaps.num_range_data, 35);
 }
 
 TEST(RunConfig, SlamConfigErrorsNameTheFilePosition) {

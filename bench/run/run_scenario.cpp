@@ -7,9 +7,7 @@
 namespace mwf::run {
 
 std::unique_ptr<slam::Slam> MakeRunSlam(const ResolvedRun& run) {
-  slam::SlamConfig c = run.slam;
-  c.backend = run.options.slam;
-  return slam::MakeSlam(c, run.pipeline.laser_in_base);
+  return slam::MakeSlam(run.modules.slam, run.modules.pipeline.laser_in_base);
 }
 
 namespace {
@@ -40,7 +38,7 @@ RunResult RunScenario(const ResolvedRun& run, const RunHooks& hooks, const std::
   const double t0 = clock_s();
   RunResult result;
   sim::SimSource source(run.scenario, run.sim, run.seed, run.faults, !run.follow_enabled);
-  perception::LegDetector detector(run.pipeline.perception);
+  perception::LegDetector detector(run.modules.pipeline.perception);
   std::unique_ptr<slam::Slam> backend = MakeRunSlam(run);
   TimedSlam* timed = nullptr;
   if (backend) {
@@ -48,12 +46,12 @@ RunResult RunScenario(const ResolvedRun& run, const RunHooks& hooks, const std::
     timed = t.get();
     backend = std::move(t);
   }
-  result.pipeline = std::make_unique<pipeline::Pipeline>(run.pipeline, std::move(detector), std::move(backend));
+  result.pipeline = std::make_unique<pipeline::Pipeline>(run.modules.pipeline, std::move(detector), std::move(backend));
   result.metrics = std::make_unique<RunMetrics>(run.scenario.geometry, run.scenario.robot.footprint.length_m,
                                                 run.scenario.robot.footprint.width_m);
   for (sim::SimObserver* o : hooks.observers) source.sim().AddObserver(o);
   runner::Runner runner(*result.pipeline,
-                        run.follow_enabled ? std::optional<follow::FollowerConfig>(run.follow) : std::nullopt);
+                        run.follow_enabled ? std::optional<follow::FollowerConfig>(run.modules.follow) : std::nullopt);
   MetricsSink metrics(source, *result.metrics, result.odom_in_map);
   runner.AddSink(&metrics);
   for (runner::Sink* s : hooks.sinks) runner.AddSink(s);

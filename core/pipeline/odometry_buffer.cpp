@@ -7,8 +7,7 @@
 namespace mwf::pipeline {
 
 bool OdometryBuffer::Add(const Odometry& o) {
-  if (!std::isfinite(o.stamp_s) || !std::isfinite(o.pose.x) || !std::isfinite(o.pose.y) || !std::isfinite(o.pose.theta))
-    return false;
+  if (!std::isfinite(o.stamp_s) || !IsFinite(o.pose)) return false;
   if (!q_.empty() && o.stamp_s <= q_.back().stamp_s) return false;
   q_.push_back(o);
   while (q_.size() > 2 && q_.front().stamp_s < o.stamp_s - horizon_s_) q_.pop_front();

@@ -21,14 +21,19 @@ Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<slam::Slam> sla
 }
 
 namespace {
-bool FinitePose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+// The base's odometry at `stamp_s`: as the source states it, else interpolated from the messages.
+std::optional<Odometry> OdometryAt(const OdometryBuffer& buffer, double stamp_s, const Odometry* stated) {
+  return stated ? std::optional<Odometry>(*stated) : buffer.At(stamp_s);
+}
+
 }  // namespace
 
 ScanResult Pipeline::AddScan(const LaserScan& scan, const Odometry* odom_at_scan) {
   ScanResult r;
   ++stats_.scans;
   if (!detector_) {  // SLAM only: the back end gets the scan and odometry as they are
-    const std::optional<Odometry> odom = odom_at_scan ? std::optional<Odometry>(*odom_at_scan) : odom_.At(scan.stamp_s);
+    const std::optional<Odometry> odom = OdometryAt(odom_, scan.stamp_s, odom_at_scan);
     if (!odom) {
       ++stats_.skipped_no_odometry;
       r.skip_reason = "no odometry at the scan's stamp";
@@ -50,9 +55,8 @@ ScanResult Pipeline::AddScan(const LaserScan& scan, const Odometry* odom_at_scan
     r.skip_reason = "scan stamp not after the previous one";
     return r;
   }
-  const std::optional<Odometry> odom =
-      odom_at_scan ? (FinitePose(odom_at_scan->pose) ? std::optional<Odometry>(*odom_at_scan) : std::nullopt)
-                   : odom_.At(scan.stamp_s);
+  std::optional<Odometry> odom = OdometryAt(odom_, scan.stamp_s, odom_at_scan);
+  if (odom_at_scan && !IsFinite(odom_at_scan->pose)) odom.reset();  // stated as missing
   if (!odom) {
     ++stats_.skipped_no_odometry;
     r.skip_reason = "no odometry at the scan's stamp";

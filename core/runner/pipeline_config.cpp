@@ -1,5 +1,8 @@
 #include "core/runner/pipeline_config.hpp"
 
+#include <stdexcept>
+#include <utility>
+
 #include "core/filter/people_filter.hpp"
 #include "core/follow/follower_config.hpp"
 #include "core/perception/perception_config.hpp"
@@ -23,6 +26,18 @@ ModuleConfigs LoadPipelineConfig(config::MapReader& params, const SourceInfo& se
   return c;
 }
 
+std::vector<config::Override> ModuleOverrides(const std::string& config_file, const std::string& slam_config_file,
+                                              const std::string& backend, const std::vector<std::string>& set) {
+  std::vector<config::Override> out;
+  if (!config_file.empty()) out = config::OverridesFromFile(config_file);
+  if (!slam_config_file.empty()) {
+    if (backend == "none") throw std::invalid_argument("--slam-config needs a SLAM back end (--slam rbpf or graph)");
+    for (config::Override& o : config::OverridesFromFile(slam_config_file, {backend})) out.push_back(std::move(o));
+  }
+  for (const std::string& arg : set) out.push_back(config::ParseOverride(arg));
+  return out;
+}
+
 YAML::Node ToYaml(const ModuleConfigs& c) {
   YAML::Node n;
   n["perception"] = perception::ToYaml(c.pipeline.perception);
@@ -32,6 +47,13 @@ YAML::Node ToYaml(const ModuleConfigs& c) {
   n["rbpf"] = slam::rbpf::ToYaml(c.slam.rbpf);
   n["graph"] = slam::graph::ToYaml(c.slam.graph);
   return n;
+}
+
+YAML::Node MountToYaml(const Pose2& p) {
+  YAML::Node mount(YAML::NodeType::Sequence);
+  for (const double v : {p.x, p.y, p.theta}) mount.push_back(config::NumberNode(v));
+  mount.SetStyle(YAML::EmitterStyle::Flow);
+  return mount;
 }
 
 }  // namespace mwf::runner

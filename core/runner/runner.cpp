@@ -19,7 +19,6 @@ void Runner::Run(Source& source) {
 
 void Runner::OnOdometry(const Odometry& odom) {
   pipe_.AddOdometry(odom);
-  for (Sink* s : sinks_) s->OnOdometry(odom);
   if (follower_) Control(odom);
 }
 

@@ -25,7 +25,6 @@ class Runner : private EventHandler {
   // Runs the source to its end. SLAM's final optimisation is the caller's (pipeline.slam()->Finish()).
   void Run(Source& source);
 
-  const pipeline::Pipeline& pipeline() const { return pipe_; }
   const follow::Follower* follower() const { return follower_ ? &*follower_ : nullptr; }
 
  private:

@@ -5,7 +5,6 @@
 #include "core/follow/follower.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/types/laser_scan.hpp"
-#include "core/types/motion.hpp"
 
 namespace mwf::runner {
 
@@ -26,7 +25,6 @@ struct ControlStep {
 class Sink {
  public:
   virtual ~Sink() = default;
-  virtual void OnOdometry(const Odometry& /*odom*/) {}
   virtual void OnScan(const ScanStep& /*step*/) {}
   virtual void OnControl(const ControlStep& /*step*/) {}
 };

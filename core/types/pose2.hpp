@@ -54,4 +54,7 @@ struct Pose2 {
 // Relative motion a⁻¹ ∘ b: pose b expressed in frame a.
 inline Pose2 Between(const Pose2& a, const Pose2& b) { return a.Inverse() * b; }
 
+// All three components finite (a NaN pose stands for missing odometry).
+inline bool IsFinite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
 }  // namespace mwf

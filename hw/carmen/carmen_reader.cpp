@@ -345,14 +345,12 @@ struct ScanMount {
   bool Constant() const { return max_position_m <= 1e-3 && max_heading_rad <= 1e-3; }
 };
 
-bool Finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
-
 ScanMount MeasureScanMount(const std::vector<LaserRecord>& lasers) {
   ScanMount m;
   Pose2 first;
   double sx = 0.0, sy = 0.0, sth = 0.0;
   for (const LaserRecord& r : lasers) {
-    if (!Finite(r.laser_pose) || !Finite(r.odom_pose)) continue;
+    if (!IsFinite(r.laser_pose) || !IsFinite(r.odom_pose)) continue;
     const bool same = r.odom_pose.x == r.laser_pose.x && r.odom_pose.y == r.laser_pose.y &&
                       r.odom_pose.theta == r.laser_pose.theta;
     const Pose2 d = same ? Pose2{} : Between(r.odom_pose, r.laser_pose);  // equal triples: exactly no offset

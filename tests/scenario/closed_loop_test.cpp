@@ -61,7 +61,7 @@ TEST(ClosedLoop, CorridorTwoPeopleFollowingCompletesSafely) {
   EXPECT_EQ(f.collisions_static, 0);
   EXPECT_EQ(f.collisions_people, 0);
   EXPECT_EQ(f.wrong_person_switches, 0);
-  EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2);
+  EXPECT_NEAR(f.target_distance_m.Mean(), run.modules.follow.follow_distance_m, 0.2);
   EXPECT_GT(f.min_clearance_people_m, 0.1);
   // People filter point precision and recall (issue acceptance: >= 0.95 each).
   EXPECT_GE(r.metrics->filter_score().Precision(), 0.95);
@@ -128,7 +128,7 @@ TEST(ClosedLoop, ScanDropoutStopsThenResumes) {
       const RunResult r = RunScenario(run, {}, Clock);
       const FollowMetrics& f = r.metrics->follow();
       const std::string what = std::string(odometry ? "odometry" : "scan") + " dropout " + std::to_string(length_s) + " s";
-      EXPECT_EQ(HasEvent(f, "stale"), length_s > run.follow.stale_timeout_s) << what;
+      EXPECT_EQ(HasEvent(f, "stale"), length_s > run.modules.follow.stale_timeout_s) << what;
       EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
       EXPECT_EQ(f.wrong_person_switches, 0) << what;
       EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
@@ -144,7 +144,7 @@ TEST(ClosedLoop, TwoPeopleSettingOffTogetherTheCloserIsFollowed) {
            [](const ResolvedRun& run, const RunResult& r, const std::string& what) {
     const FollowMetrics& f = r.metrics->follow();
     EXPECT_EQ(f.wrong_person_switches, 0) << what;
-    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
+    EXPECT_NEAR(f.target_distance_m.Mean(), run.modules.follow.follow_distance_m, 0.2) << what;
     EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
     EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
   });
@@ -160,14 +160,14 @@ TEST(ClosedLoop, TwoPeopleSettingOffTogetherSettlingCorrectsTheFirstChoice) {
     const FollowMetrics& f = r.metrics->follow();
     EXPECT_TRUE(HasEvent(f, "instead of")) << what;
     EXPECT_EQ(f.wrong_person_switches, 1) << what;  // the first choice, corrected
-    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
+    EXPECT_NEAR(f.target_distance_m.Mean(), run.modules.follow.follow_distance_m, 0.2) << what;
     EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
   }, [](ResolvedRun& run) {
-    run.follow.target.start_standing = false;
+    run.modules.follow.target.start_standing = false;
     const config::Document d = config::LoadFile(std::string(MWF_SOURCE_DIR) + "/worlds/params/tracker_paper.yaml");
     config::MapReader root(d.root, d.file);
     config::MapReader t = root.Child("tracker");
-    run.pipeline.tracker = tracking::LoadTrackerConfig(t);
+    run.modules.pipeline.tracker = tracking::LoadTrackerConfig(t);
   });
 }
 
@@ -191,7 +191,7 @@ TEST(ClosedLoop, FollowsAndFiltersWithOtherScanners) {
     EXPECT_TRUE(r.route_completed) << what << ": " << r.termination;
     EXPECT_EQ(f.collisions_static + f.collisions_people, 0) << what;
     EXPECT_EQ(f.wrong_person_switches, 0) << what;
-    EXPECT_NEAR(f.target_distance_m.Mean(), run.follow.follow_distance_m, 0.2) << what;
+    EXPECT_NEAR(f.target_distance_m.Mean(), run.modules.follow.follow_distance_m, 0.2) << what;
     EXPECT_GE(r.metrics->filter_score().Precision(), 0.95) << what;
     EXPECT_GE(r.metrics->filter_score().Recall(), 0.95) << what;
   }
@@ -237,7 +237,7 @@ TEST(ClosedLoop, PersonStandingInFrontForALongTimeRobotWaitsThenResumes) {
   const auto at = RobotAt(run, {15.0, 35.0}, &r);  // the leader stands from about 9 s to 38 s
   const FollowMetrics& f = r.metrics->follow();
   EXPECT_LT((at[0] - at[1]).norm(), 0.01) << "the robot moved while the leader stood";
-  EXPECT_GE(f.target_distance_m.min, run.follow.min_clearance_to_target_m);
+  EXPECT_GE(f.target_distance_m.min, run.modules.follow.min_clearance_to_target_m);
   EXPECT_EQ(f.time_target_lost_s, 0.0);
   EXPECT_EQ(f.wrong_person_switches, 0);
   EXPECT_EQ(f.collisions_static + f.collisions_people, 0);

@@ -16,7 +16,9 @@ const std::vector<std::string>& SlamBackendNames() {
 void CheckSlamBackendName(const std::string& name) {
   const auto& n = SlamBackendNames();
   if (std::find(n.begin(), n.end(), name) != n.end()) return;
-  throw std::invalid_argument("unknown SLAM back end '" + name + "'; known: rbpf, graph, none");
+  std::string known;
+  for (const std::string& k : n) known += (known.empty() ? "" : ", ") + k;
+  throw std::invalid_argument("unknown SLAM back end '" + name + "'; known: " + known);
 }
 
 void LoadSlamSections(config::MapReader& params, SlamConfig& c) {

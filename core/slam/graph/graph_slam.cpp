@@ -21,7 +21,7 @@ void GraphSlam::AddScan(const LaserScan& scan, const Odometry& odom) {
     ++scans_skipped_;
     return;
   }
-  const bool finite_odom = std::isfinite(odom.pose.x) && std::isfinite(odom.pose.y) && std::isfinite(odom.pose.theta);
+  const bool finite_odom = IsFinite(odom.pose);
   if (!finite_odom && scans_.empty()) {
     // The local frame starts at the first odometry pose: scans before it are dropped.
     ++odom_missing_;

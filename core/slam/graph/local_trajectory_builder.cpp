@@ -21,7 +21,7 @@ LocalTrajectoryBuilder::Result LocalTrajectoryBuilder::AddRangeData(double stamp
                                                                     const Pose2& odom_pose) {
   Result result;
   // Predict from the odometry increment; the local frame starts at the first odometry pose.
-  const bool odom_finite = std::isfinite(odom_pose.x) && std::isfinite(odom_pose.y) && std::isfinite(odom_pose.theta);
+  const bool odom_finite = IsFinite(odom_pose);
   Pose2 prediction;
   if (!odom_finite) {
     result.odom_missing = true;

@@ -14,8 +14,6 @@
 namespace mwf::slam::rbpf {
 namespace {
 
-bool Finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
-
 // The proposal steps of a config: one map cell in x, y and the turn that moves a point 2 m away by
 // that much, unless given.
 ProposalSteps ResolvedSteps(const RbpfConfig& c) {
@@ -94,7 +92,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
 
   // Odometry step since the previous scan, with missing and jumping odometry replaced.
   Pose2 delta;
-  if (!Finite(odom_at_scan.pose)) {
+  if (!IsFinite(odom_at_scan.pose)) {
     ++counters_.odom_missing;
     pending_extra_xy_ = std::hypot(pending_extra_xy_, config_.missing_sigma_xy_m);
     pending_extra_theta_ = std::hypot(pending_extra_theta_, config_.missing_sigma_theta_rad);
@@ -119,7 +117,7 @@ void RbpfSlam::AddScan(const LaserScan& scan, const Odometry& odom_at_scan) {
     // First scan: every particle starts at the odometry pose (identity when missing) with one map.
     started_ = true;
     last_processed_stamp_s_ = scan.stamp_s;
-    const Pose2 start = Finite(odom_at_scan.pose) ? odom_at_scan.pose : Pose2{};
+    const Pose2 start = IsFinite(odom_at_scan.pose) ? odom_at_scan.pose : Pose2{};
     Particle& first = particles_.front();
     first.pose = first.pose_at_update = start;
     Insert(first, PrepareBeams(scan));

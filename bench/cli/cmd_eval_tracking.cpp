@@ -9,7 +9,7 @@
 
 #include "bench/cli/command.hpp"
 #include "bench/eval_tracking/association_outputs.hpp"
-#include "bench/eval_tracking/bag_cli.hpp"
+#include "bench/cli/bag_cli.hpp"
 #include "bench/eval_tracking/sector_options.hpp"
 #include "bench/export/json_io.hpp"
 

@@ -96,16 +96,10 @@ runner::Recording LoadRecording(const SlamArgs& a, const std::optional<Pose2>& l
 // command line's seed, resolution and back end.
 runner::ModuleConfigs Configs(const SlamArgs& a, const std::vector<config::Override>& overrides,
                               const runner::SourceInfo& sensor, const std::optional<Pose2>& laser_pose) {
-  runner::ModuleConfigs m;
-  config::WithOverrideNames(overrides, "parameters", [&] {
-    YAML::Node root = ParamDocument(overrides);
-    config::MapReader params(root, "--config/--set", "parameters");
-    m = runner::LoadPipelineConfig(params, sensor, {}, laser_pose);
-    params.Finish();
-    m.slam.backend = a.backend;
-    m.slam.rbpf.seed = a.seed;
-    if (a.resolution != 0.0) slam::SetMapResolution(m.slam, a.resolution);
-  });
+  runner::ModuleConfigs m = LoadModuleConfigs(overrides, sensor, laser_pose);
+  m.slam.backend = a.backend;
+  m.slam.rbpf.seed = a.seed;
+  if (a.resolution != 0.0) slam::SetMapResolution(m.slam, a.resolution);
   m.pipeline.track_people = a.filter == "on";
   m.pipeline.filter_enabled = true;
   return m;

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "bench/cli/command.hpp"
-#include "bench/eval_tracking/bag_cli.hpp"
+#include "bench/cli/bag_cli.hpp"
 
 namespace {
 

@@ -1,6 +1,5 @@
 #include "bench/cli/module_params.hpp"
 
-#include "core/runner/pipeline_config.hpp"
 
 namespace mwf::cli {
 
@@ -25,10 +24,17 @@ std::vector<config::Override> ParamOverrides(const ParamArgs& a, const std::stri
   return runner::ModuleOverrides(a.config, a.slam_config, backend, a.set);
 }
 
-YAML::Node ParamDocument(const std::vector<config::Override>& overrides) {
-  YAML::Node root(YAML::NodeType::Map);
-  for (const config::Override& o : overrides) config::ApplyOverride(root, o, "parameters");
-  return root;
+runner::ModuleConfigs LoadModuleConfigs(const std::vector<config::Override>& overrides, const runner::SourceInfo& sensor,
+                                        const std::optional<Pose2>& laser_in_base) {
+  runner::ModuleConfigs m;
+  config::WithOverrideNames(overrides, "parameters", [&] {
+    YAML::Node root(YAML::NodeType::Map);
+    for (const config::Override& o : overrides) config::ApplyOverride(root, o, "parameters");
+    config::MapReader params(root, "--config/--set", "parameters");
+    m = runner::LoadPipelineConfig(params, sensor, {}, laser_in_base);
+    params.Finish();
+  });
+  return m;
 }
 
 }  // namespace mwf::cli

@@ -7,10 +7,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/config/yaml_override.hpp"
+#include "core/runner/pipeline_config.hpp"
 
 namespace mwf::cli {
 
@@ -27,7 +29,10 @@ void AddParamOptions(CLI::App* command, ParamArgs& args, bool slam_config);
 // --slam-config's below `backend`, then every --set.
 std::vector<config::Override> ParamOverrides(const ParamArgs& args, const std::string& backend);
 
-// The module parameters they make (a mapping, "parameters" in messages).
-YAML::Node ParamDocument(const std::vector<config::Override>& overrides);
+// The module configs the overrides make (a mapping, "parameters" in messages), read by
+// runner::LoadPipelineConfig for `sensor` (laser_in_base: a command-line mount); a section no module
+// reads is an error. Messages name the --set argument or file position a value came from.
+runner::ModuleConfigs LoadModuleConfigs(const std::vector<config::Override>& overrides, const runner::SourceInfo& sensor,
+                                        const std::optional<Pose2>& laser_in_base = std::nullopt);
 
 }  // namespace mwf::cli

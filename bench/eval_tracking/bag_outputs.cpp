@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "bench/render/canvas.hpp"
-#include "core/tracking/tracker_config.hpp"
 
 namespace mwf::eval_tracking {
 

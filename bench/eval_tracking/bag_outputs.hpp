@@ -6,7 +6,6 @@
 
 #include "bench/eval_tracking/bag_run.hpp"
 #include "bench/render/canvas.hpp"
-#include "core/config/yaml_reader.hpp"
 
 namespace mwf::eval_tracking {
 

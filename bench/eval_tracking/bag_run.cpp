@@ -13,7 +13,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "core/runner/recording.hpp"
 #include "core/runner/runner.hpp"
-#include "core/tracking/detector_input.hpp"
+#include "core/tracking/tracker.hpp"
 #include "hw/recordings/bag_recording.hpp"
 #include "hw/ros_msgs/messages.hpp"
 #include "hw/ros_msgs/ros_serialization.hpp"

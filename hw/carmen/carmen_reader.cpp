@@ -371,10 +371,13 @@ ScanMount MeasureScanMount(const std::vector<LaserRecord>& lasers) {
 }
 
 std::string PoseText(const Pose2& p) {
-  char buf[96];
-  const auto clean = [](double v) { return std::abs(v) < 1e-9 ? 0.0 : v; };
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", clean(p.x), clean(p.y), clean(p.theta));
-  return buf;
+  std::string s = "(";
+  s += Approx(p.x);
+  s += ", ";
+  s += Approx(p.y);
+  s += ", ";
+  s += Approx(p.theta);
+  return s + ")";
 }
 
 // The mount rule at the top of carmen_log.hpp. `which` names the scan lines ("FLASER laser pose vs

@@ -17,7 +17,7 @@ std::vector<Pose2> LaserOdometry(const std::vector<LaserScan>& scans, GraphSlamC
   for (std::size_t k = 0; k < scans.size(); ++k) {
     const LaserScan& s = scans[k];
     if (k >= 2) {
-      const Pose2 step = poses[k - 2].Inverse() * poses[k - 1];
+      const Pose2 step = Between(poses[k - 2], poses[k - 1]);
       const double dt0 = scans[k - 1].stamp_s - scans[k - 2].stamp_s;
       const double dt1 = s.stamp_s - scans[k - 1].stamp_s;
       const double u = dt0 > 0.0 ? std::min(dt1 / dt0, 2.0) : 1.0;

@@ -10,7 +10,6 @@
 #include "bench/cli/module_params.hpp"
 #include "bench/eval_tracking/bag_outputs.hpp"
 #include "bench/eval_tracking/bag_run.hpp"
-#include "core/runner/pipeline_config.hpp"
 
 namespace mwf::eval_tracking {
 
@@ -43,15 +42,9 @@ inline void AddBagCliOptions(CLI::App* c, BagCliArgs& a) {
 // sections; the leg model for the bag's scanner unless --model or perception.model_path names one).
 inline BagRunOptions ResolveBagCliArgs(const BagCliArgs& a) {
   BagRunOptions o = a.o;
-  const std::vector<config::Override> overrides = cli::ParamOverrides(a.params, "none");
-  config::WithOverrideNames(overrides, "parameters", [&] {
-    YAML::Node root = cli::ParamDocument(overrides);
-    config::MapReader params(root, "--config/--set", "parameters");
-    const runner::ModuleConfigs m = runner::LoadPipelineConfig(params, runner::SourceInfo{});
-    params.Finish();
-    o.perception = m.pipeline.perception;
-    o.tracker = m.pipeline.tracker;
-  });
+  const runner::ModuleConfigs m = cli::LoadModuleConfigs(cli::ParamOverrides(a.params, "none"), runner::SourceInfo{});
+  o.perception = m.pipeline.perception;
+  o.tracker = m.pipeline.tracker;
   if (!a.model.empty()) o.perception.model_path = a.model;
   if (a.laser_pose.size() == 3) o.laser_in_base = Pose2{a.laser_pose[0], a.laser_pose[1], a.laser_pose[2]};
   return o;
